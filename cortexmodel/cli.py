@@ -60,6 +60,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CortexmodelError as err:
         print(f"cortexmodel {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. piped into `head`
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print(f"cortexmodel {args.command}: interrupted", file=sys.stderr)
         return 130

@@ -65,11 +65,15 @@ def from_pydantic_error(
     allowed = None
     ctx = first.get("ctx") or {}
     if first["type"] == "literal_error" and "expected" in ctx:
-        allowed = [a.strip().strip("'\"") for a in str(ctx["expected"]).replace(" or ", ",").split(",")]
+        allowed = [
+            a.strip().strip("'\"") for a in str(ctx["expected"]).replace(" or ", ",").split(",")
+        ]
         allowed = [a for a in allowed if a]
         message = f"got {first.get('input')!r}"
     elif first["type"] == "enum" and "expected" in ctx:
-        allowed = [a.strip().strip("'\"") for a in str(ctx["expected"]).replace(" or ", ",").split(",")]
+        allowed = [
+            a.strip().strip("'\"") for a in str(ctx["expected"]).replace(" or ", ",").split(",")
+        ]
         allowed = [a for a in allowed if a]
         message = f"got {first.get('input')!r}"
     elif first["type"] == "missing":

@@ -1,0 +1,24 @@
+# Arcuate premotor area (genu of the arcuate sulcus) - Iberall (1987), chapter VI
+id: APA
+name: "Arcuate premotor area (genu of the arcuate sulcus)"
+label: "APA"
+brodmann: "6 (arcuate)"
+kind: cortical
+system: "frontal"
+schemas: [Preshape, Enclose, "Orient Wrist"]
+role: "Holds the representation of opposition space: from the desired wrist location and area 5's virtual-finger sizes it computes the desired preshape, directs the preshaping of the virtual fingers and keeps Enclose from flexing the fingers until opposition space is oriented (sections VI.4, VI.8 and VI.9)."
+signals:
+  emits: [desired_preshape, orientation_command, enclose_orientation_block]
+  receives: [desired_wrist_location, vf_requirements, vf_state_kinesthetic]
+parameters:
+  time_constant_s: 0.03
+  orientation_tolerance_rad: 0.15
+lesion:
+  deficit: "Temporary deficits in the visually guided orientation of the fingers [Moll and Kuypers 1977] (section VI.4)."
+  literature: [periarcuate_APA]
+  prediction: false
+connections:
+  - {target: MI, strength: dense, reciprocal: true, citations: [MS79, SS84], section: "VI.4", note: "into the arm-hand region of MI; a strong output from the caudal bank of the arcuate sulcus"}
+  - {target: SMA, strength: dense, reciprocal: true, citations: [SS84], section: "VI.4"}
+  - {target: X, strength: dense, reciprocal: true, citations: [SS84], section: "VI.7.2"}
+  - {target: pons, strength: dense, reciprocal: false, citations: [WEA79], section: "VI.7.4"}

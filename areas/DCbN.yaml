@@ -1,0 +1,23 @@
+# Deep cerebellar nuclei (interpositus and dentate) - Iberall (1987), chapter VI
+id: DCbN
+name: "Deep cerebellar nuclei (interpositus and dentate)"
+label: "Deep cb. n."
+brodmann: null
+kind: subcortical
+system: "cerebellum"
+aliases: [cerebellum]
+schemas: []
+role: "Cerebellar output to the thalamus (VLc, VPLo, area X); the lateral cerebellum times agonist-antagonist activation and co-contraction during pinching (section VI.7.4)."
+signals:
+  emits: [cerebellar_output]
+  receives: [dorsal_column_relay]
+parameters:
+  time_constant_s: 0.02
+lesion:
+  deficit: "Chapter VI reports no ablation finding for this structure."
+  literature: []
+  prediction: false
+connections:
+  - {target: X, strength: dense, reciprocal: false, citations: [SS84], section: "VI.7.2"}
+  - {target: VLc, strength: dense, reciprocal: false, citations: [TJ79], section: "VI.7.2"}
+  - {target: VPLo, strength: dense, reciprocal: false, citations: [SS84], section: "VI.7.2"}

@@ -1,0 +1,27 @@
+# Frontal eye fields (areas 8 and 9) - Iberall (1987), chapter VI
+id: FEF
+name: "Frontal eye fields (areas 8 and 9)"
+label: "FEF (8/9)"
+brodmann: "8, 9"
+kind: cortical
+system: "frontal"
+schemas: ["Approach Vector Selector", "Orient Trunk"]
+role: "Runs the approach vector selector: collects visual object information and motivational signals, plans where to put the hand, sends the desired wrist location to premotor cortex, and suppresses reaching until the trunk is oriented (sections VI.6 and VI.8)."
+signals:
+  emits: [desired_wrist_location, reach_suppression]
+  receives: [approach_vector_request, opposition_vector, object_location, body_orientation]
+parameters:
+  time_constant_s: 0.05
+  selector_time_constant_s: 0.01
+lesion:
+  deficit: "No approach vector is selected, so reaching is not released or is misplaced; the FEF normally suppresses reaching until the trunk is oriented [Humphrey 1979] (section VI.6)."
+  literature: [FEF]
+  prediction: false
+connections:
+  - {target: area7, strength: dense, reciprocal: true, citations: [PK69], section: "VI.6"}
+  - {target: PM, strength: dense, reciprocal: true, citations: [PK69, K78], section: "VI.4", note: "through area 9"}
+  - {target: APA, strength: dense, reciprocal: false, citations: [], section: "VI.6", status: predicted, note: "the desired wrist location reaches the Preshape schema (section VI.8); the FEF-APA connections are still to be studied (section VI.6)"}
+  - {target: striatum, strength: dense, reciprocal: false, citations: [A71, JCBP77], section: "VI.7.1"}
+  - {target: RN, strength: dense, reciprocal: false, citations: [CKL79], section: "VI.7.3"}
+  - {target: pons, strength: dense, reciprocal: false, citations: [WEA79], section: "VI.7.4"}
+  - {target: SC, strength: dense, reciprocal: false, citations: [A71], section: "VI.7.5"}

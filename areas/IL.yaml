@@ -1,0 +1,20 @@
+# Intralaminar nuclei - Iberall (1987), chapter VI
+id: IL
+name: "Intralaminar nuclei"
+label: "IL"
+brodmann: null
+kind: subcortical
+system: "thalamus"
+schemas: []
+role: "Project to area 7 (section VI.7.2)."
+signals:
+  emits: [thalamocortical_relay]
+  receives: []
+parameters:
+  time_constant_s: 0.01
+lesion:
+  deficit: "Chapter VI reports no ablation finding for this nucleus."
+  literature: []
+  prediction: false
+connections:
+  - {target: area7, strength: dense, reciprocal: false, citations: [], section: "VI.7.2"}

@@ -1,0 +1,34 @@
+# Primary motor cortex (area 4) - Iberall (1987), chapter VI
+id: MI
+name: "Primary motor cortex (area 4)"
+label: "MI (4)"
+brodmann: "4"
+kind: cortical
+system: "motor"
+schemas: [Preshape, Enclose, "Orient Wrist"]
+role: "With SI forms the MI-SI system, a kinesthetic or tactile transcortical loop that maps virtual to real fingers on the way out and subtracts the current from the desired state to give a direction signal; it controls fractionated finger movement through the corticospinal tract (sections VI.2 and VI.8)."
+signals:
+  emits: [motor_command_real_fingers, direction_signal, dorsal_column_filter, efference_copy]
+  receives: [desired_preshape, kinesthetic_gate, tactile_gate, enclose_inhibition, vf_state_kinesthetic, vf_state_tactile]
+parameters:
+  time_constant_s: 0.02
+  kinesthetic_loop_gain: 1.0
+  tactile_loop_gain: 1.0
+lesion:
+  deficit: "Pyramidal lesion: loss of fractionated finger movements and of the precision grip; whole-hand grasping, running and climbing survive through extrapyramidal paths [Lawrence and Kuypers 1968; Brinkman and Kuypers 1972]; removal of the index-thumb area permanently abolishes fine discriminating movements [Phillips 1966] (section VI.2)."
+  literature: [pyramidal_tract_MI, motor_cortex_index_thumb_area]
+  prediction: false
+connections:
+  - {target: area1, strength: dense, reciprocal: true, citations: [JP70, JCH78, JW77], section: "VI.1"}
+  - {target: area2, strength: dense, reciprocal: true, citations: [JP70, JCH78, JW77], section: "VI.1"}
+  - {target: area3a, strength: dense, reciprocal: true, citations: [JP70, JCH78, JW77], section: "VI.1", status: unconfirmed, note: "the projection from MI to area 3a has yet to be confirmed"}
+  - {target: VPLo, strength: dense, reciprocal: true, citations: [WSK73, BMC79, LB79, FJ81, SS84], section: "VI.7.2", note: "reciprocal (section VI.7.2)"}
+  - {target: SMA, strength: dense, reciprocal: true, citations: [JP69, PV71, JCH78], section: "VI.2"}
+  - {target: PM, strength: dense, reciprocal: true, citations: [KL67, PK69, K78], section: "VI.4", note: "not directly to the hand area of MI [K78]"}
+  - {target: APA, strength: dense, reciprocal: true, citations: [MS79, SS84], section: "VI.4", note: "into the arm-hand region of MI; a strong output from the caudal bank of the arcuate sulcus"}
+  - {target: area5, strength: dense, reciprocal: true, citations: [PK69, K78, JCH78], section: "VI.2"}
+  - {target: spinal, strength: dense, reciprocal: false, citations: [RD61, PP64], section: "VI.2", tract: "corticospinal", note: "about 31% of the corticospinal tract; monosynaptic onto motoneurons of the distal muscles"}
+  - {target: striatum, strength: dense, reciprocal: false, citations: [A71, JCBP77], section: "VI.7.1"}
+  - {target: RN, strength: dense, reciprocal: false, citations: [HR76], section: "VI.7.3", tract: "corticorubral"}
+  - {target: pons, strength: dense, reciprocal: false, citations: [WEA79], section: "VI.7.4"}
+  - {target: SC, strength: dense, reciprocal: false, citations: [F85], section: "VI.7.5"}

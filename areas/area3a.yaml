@@ -1,0 +1,26 @@
+# Somatosensory area 3a - Iberall (1987), chapter VI
+id: area3a
+name: "Somatosensory area 3a"
+label: "3a"
+brodmann: "3a"
+kind: cortical
+system: "somatosensory"
+schemas: [Preshape, Enclose]
+role: "Receives group I muscle afferents (deep, kinesthetic input) and feeds the kinesthetic motor map of MI; most active during the Preshape schema and the transition to Enclose (section VI.1)."
+signals:
+  emits: [vf_state_kinesthetic]
+  receives: [kinesthetic_afferents, efference_copy]
+parameters:
+  time_constant_s: 0.01
+lesion:
+  deficit: "Impaired performance on all somatosensory discrimination tasks (ablation of area 3) [Randolf and Semmes 1974] (section VI.1)."
+  literature: [area3]
+  prediction: false
+connections:
+  - {target: area1, strength: dense, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1", note: "equally dense in both directions"}
+  - {target: area2, strength: dense, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1"}
+  - {target: MI, strength: dense, reciprocal: true, citations: [JP70, JCH78, JW77], section: "VI.1", note: "the projection from MI to area 3a has yet to be confirmed"}
+  - {target: spinal, strength: light, reciprocal: false, citations: [RD61], section: "VI.1", tract: "corticospinal", note: "the parietal lobe, SI included, gives about 40% of the corticospinal tract; its split across SI areas is not stated"}
+  - {target: SMA, strength: dense, reciprocal: true, citations: [JCH78], section: "VI.5"}
+  - {target: pons, strength: dense, reciprocal: false, citations: [WEA79], section: "VI.7.4"}
+  - {target: SC, strength: light, reciprocal: false, citations: [J81], section: "VI.7.5", note: "from somatosensory cortex; the areas are not distinguished"}

@@ -1,0 +1,27 @@
+# Posterior parietal area 7 - Iberall (1987), chapter VI
+id: area7
+name: "Posterior parietal area 7"
+label: "Area 7"
+brodmann: "7"
+kind: cortical
+system: "parietal"
+schemas: ["Visual Location", "Visual Orientation", "Visual Size", "Approach Vector Selector"]
+role: "Perceives visually determined object properties, such as the location and orientation of the object's opposition vectors, and issues the cortical grasp command with the anticipated task features to area 5, cueing the approach vector selector in the FEF and Orient Trunk / Move Arm in PM (sections VI.3 and VI.8, figure 40)."
+signals:
+  emits: [grasp_command, task_features, opposition_vector, object_location, approach_vector_request]
+  receives: [visual_object_features, motivational_cues, vf_state_multimodal]
+parameters:
+  time_constant_s: 0.05
+  grasp_command_latency_s: 0.1
+lesion:
+  deficit: "No grasp command: the reach and grasp are never initiated (model prediction from the grasp-command role of section VI.3 and figure 40; no ablation study is cited in chapter VI)."
+  literature: []
+  prediction: true
+connections:
+  - {target: area5, strength: dense, reciprocal: true, citations: [PK69, JP70], section: "VI.3"}
+  - {target: FEF, strength: dense, reciprocal: true, citations: [JP69, PK69, PV71], section: "VI.6"}
+  - {target: PM, strength: dense, reciprocal: true, citations: [PK69, CP76, K78], section: "VI.3"}
+  - {target: SMA, strength: dense, reciprocal: true, citations: [PK69, WSK73, K78, WW84], section: "VI.3"}
+  - {target: striatum, strength: dense, reciprocal: false, citations: [JCBP77], section: "VI.7.1", note: "to the putamen"}
+  - {target: pons, strength: dense, reciprocal: false, citations: [WEA79], section: "VI.7.4"}
+  - {target: SC, strength: dense, reciprocal: false, citations: [KL67], section: "VI.7.5"}

@@ -1,0 +1,21 @@
+# Somatosensory receptors (muscle, tendon, skin and joint) via the dorsal root ganglia - Iberall (1987), chapter VI
+id: receptors
+name: "Somatosensory receptors (muscle, tendon, skin and joint) via the dorsal root ganglia"
+label: "Receptors"
+brodmann: null
+kind: sensory
+system: "periphery"
+schemas: []
+role: "Sensory information from receptors in the muscles, tendons, skin and joint capsules enters the CNS through the dorsal root ganglia and ascends in the dorsal columns (chapter VI introduction)."
+signals:
+  emits: [somatosensory_afferents]
+  receives: [hand_state]
+parameters:
+  time_constant_s: 0.005
+lesion:
+  deficit: "Deafferentation removes kinesthetic and tactile feedback (chapter VI, Merton 1964; not an ablation of chapter VI's areas)."
+  literature: []
+  prediction: false
+connections:
+  - {target: DCN, strength: dense, reciprocal: false, citations: [], section: "VI", tract: "dorsal columns"}
+  - {target: spinal, strength: light, reciprocal: false, citations: [], section: "VI.8", tract: "segmental reflex", note: "the spinal cord reflex loop"}

@@ -1,0 +1,203 @@
+"""Read ``areas/`` (one YAML file per area, or files with an ``areas:`` list) into a Circuit.
+
+Validation happens in two passes. Each file is checked alone against :class:`AreaSpec`
+(missing fields, wrong types, unit-less parameters). The whole set is then checked together:
+duplicate ids, unknown targets, unknown citation codes, reciprocal flags that do not match the
+reverse connection, and lesion-literature keys unknown to the reference file. Every error names
+the file, the area and the field.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from pathlib import Path
+
+from cortexmodel.circuit.graph import Circuit
+from cortexmodel.circuit.spec import AreaSpec
+from cortexmodel.config import Description, read_yaml, validate_model
+from cortexmodel.errors import CortexmodelError, ValidationError
+from cortexmodel.paths import AREAS_DIR
+
+CITATIONS_FILE = "citations.yaml"
+
+
+class Citation(Description):
+    """A legend code's reference: authors and year, and where the code comes from."""
+
+    authors: str
+    year: int
+    source: str
+
+
+class CitationsFile(Description):
+    citations: dict[str, Citation]
+
+
+def load_citations(path: str | os.PathLike) -> dict[str, Citation]:
+    """Read the citations file (legend code -> reference)."""
+    model = validate_model(CitationsFile, read_yaml(path), file=path, obj="citations")
+    return dict(model.citations)
+
+
+def read_area_file(path: str | os.PathLike) -> list[AreaSpec]:
+    """Validate one area file on its own; returns the areas it defines (one, or a list)."""
+    path = Path(path)
+    data = read_yaml(path)
+    if isinstance(data, dict) and "areas" in data and set(data) == {"areas"}:
+        if not isinstance(data["areas"], list):
+            raise ValidationError(
+                "'areas' must be a list of area descriptions", file=str(path), field="areas"
+            )
+        entries = [(f"areas[{i}]", item) for i, item in enumerate(data["areas"])]
+    else:
+        entries = [("", data)]
+    specs = []
+    for prefix, item in entries:
+        obj = item.get("id") if isinstance(item, dict) and isinstance(item.get("id"), str) else None
+        try:
+            specs.append(validate_model(AreaSpec, item, file=path, obj=obj or prefix or None))
+        except ValidationError as err:
+            if prefix and err.field:
+                err = ValidationError(
+                    err.message,
+                    file=err.file,
+                    obj=err.obj,
+                    field=f"{prefix}.{err.field}",
+                    allowed=err.allowed,
+                )
+            raise err from None
+    return specs
+
+
+def area_files(directory: str | os.PathLike) -> list[Path]:
+    """The area files of a directory (``*.yaml`` except the citations file), sorted."""
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise ValidationError("areas directory not found", file=str(directory))
+    return sorted(p for p in directory.glob("*.yaml") if p.name != CITATIONS_FILE)
+
+
+def _known_literature_keys() -> set[str] | None:
+    try:
+        from cortexmodel.paths import load_reference
+
+        return set(load_reference().get("lesion_literature", {}))
+    except CortexmodelError:
+        return None
+
+
+def check_circuit(specs: Iterable[tuple[Path, AreaSpec]], citations: dict[str, Citation]) -> None:
+    """Cross-file checks over a whole set of areas; raises :class:`ValidationError`."""
+    specs = list(specs)
+    by_id: dict[str, tuple[Path, AreaSpec]] = {}
+    for path, spec in specs:
+        if spec.id in by_id:
+            other = by_id[spec.id][0]
+            raise ValidationError(
+                f"duplicate area id (also defined in {other})",
+                file=str(path),
+                obj=spec.id,
+                field="id",
+            )
+        by_id[spec.id] = (path, spec)
+    ids = sorted(by_id)
+    edges = {(spec.id, c.target) for _, spec in specs for c in spec.connections}
+    literature = _known_literature_keys()
+    for path, spec in specs:
+        seen: set[str] = set()
+        for i, conn in enumerate(spec.connections):
+            field = f"connections[{i}]"
+            if conn.target not in by_id:
+                raise ValidationError(
+                    f"unknown target area {conn.target!r}",
+                    file=str(path),
+                    obj=spec.id,
+                    field=f"{field}.target",
+                    allowed=ids,
+                )
+            if conn.target == spec.id:
+                raise ValidationError(
+                    "an area cannot project to itself",
+                    file=str(path),
+                    obj=spec.id,
+                    field=f"{field}.target",
+                )
+            if conn.target in seen:
+                raise ValidationError(
+                    f"connection to {conn.target!r} is listed twice",
+                    file=str(path),
+                    obj=spec.id,
+                    field=f"{field}.target",
+                )
+            seen.add(conn.target)
+            for j, code in enumerate(conn.citations):
+                if code not in citations:
+                    raise ValidationError(
+                        f"unknown citation code {code!r}",
+                        file=str(path),
+                        obj=spec.id,
+                        field=f"{field}.citations[{j}]",
+                        allowed=sorted(citations),
+                    )
+        if literature is not None:
+            for j, key in enumerate(spec.lesion.literature):
+                if key not in literature:
+                    raise ValidationError(
+                        f"unknown lesion_literature key {key!r}",
+                        file=str(path),
+                        obj=spec.id,
+                        field=f"lesion.literature[{j}]",
+                        allowed=sorted(literature),
+                    )
+    # Reciprocity last, once every target is known to exist.
+    for path, spec in specs:
+        for i, conn in enumerate(spec.connections):
+            field = f"connections[{i}]"
+            back = (conn.target, spec.id) in edges
+            if conn.reciprocal and not back:
+                raise ValidationError(
+                    f"says reciprocal, but {conn.target} lists no connection back to {spec.id}",
+                    file=str(path),
+                    obj=spec.id,
+                    field=f"{field}.reciprocal",
+                )
+            if back and not conn.reciprocal:
+                raise ValidationError(
+                    f"{conn.target} projects back to {spec.id}, so reciprocal must be true",
+                    file=str(path),
+                    obj=spec.id,
+                    field=f"{field}.reciprocal",
+                )
+
+
+def load_circuit(
+    directory: str | os.PathLike = AREAS_DIR, *, extra_files: Iterable[str | os.PathLike] = ()
+) -> Circuit:
+    """Load and validate the areas of ``directory`` (default: the shipped ``areas/``).
+
+    Parameters
+    ----------
+    directory
+        A folder of area files and its ``citations.yaml``.
+    extra_files
+        Further area files (for example one being validated from elsewhere) added to the set;
+        a file already in ``directory`` is read once.
+    """
+    directory = Path(directory)
+    files = area_files(directory)
+    known = {p.resolve() for p in files}
+    files += [Path(p) for p in extra_files if Path(p).resolve() not in known]
+    citations_path = directory / CITATIONS_FILE
+    if not citations_path.is_file():
+        raise ValidationError(
+            f"citations file {CITATIONS_FILE} not found beside the area files", file=str(directory)
+        )
+    citations = load_citations(citations_path)
+    specs = [(path, spec) for path in files for spec in read_area_file(path)]
+    if not specs:
+        raise ValidationError("no area files found", file=str(directory))
+    check_circuit(specs, citations)
+    return Circuit.from_specs(
+        [spec for _, spec in specs], citations=citations, sources={s.id: str(p) for p, s in specs}
+    )
