@@ -95,7 +95,7 @@ def plot_measure(result: AnalysisResult, measure: str, group: str, path: str | o
                         transform=ax.transAxes, color="0.5", fontsize=14)
             ax.set_title(f"{key}  ({_COLUMN_TITLES[ends]}, n={len(trials)})", fontsize=12)
             ax.grid(True, alpha=0.3)
-            ax.set_xlim(0, frames[-1])
+            ax.set_xlim(-4, frames[-1] + 4)  # room for the reference markers at the ends
             ax.set_ylim(low - pad, high + pad)
             if row == 1:
                 ax.set_xlabel("normalised time (frame, % of movement)")
