@@ -168,6 +168,24 @@ class Lesion(Description):
     prediction: bool = False
 
 
+class Behaviour(Description):
+    """Which Python implementation simulates the area (chapter VI section 8, figure 40).
+
+    ``kind`` names a module kind registered in :mod:`cortexmodel.modules`; the registry, not
+    this description, decides which kinds exist, so an unknown kind is reported when a
+    simulation is built from the circuit.
+    """
+
+    kind: str = "relay"
+
+    @pydantic.field_validator("kind")
+    @classmethod
+    def _kind_name(cls, value: str) -> str:
+        if not _SIGNAL.match(value):
+            raise ValueError(f"behaviour kinds are snake_case names, got {value!r}")
+        return value
+
+
 class AreaSpec(Description):
     """One node of the circuit: a cortical area, a subcortical nucleus or a sensory source."""
 
@@ -183,6 +201,7 @@ class AreaSpec(Description):
     signals: Signals
     parameters: dict[str, float]
     lesion: Lesion
+    behaviour: Behaviour = Behaviour()
     connections: tuple[Connection, ...] = ()
 
     @property
