@@ -144,3 +144,24 @@ def synthetic_trial(
         markers = {k: v + rng.normal(0.0, noise_mm, v.shape) for k, v in markers.items()}
     return Recording(markers, sampling_hz, source=source or f"synthetic:{cond.key}:{seed}",
                      condition=cond.key)
+
+
+def write_synthetic_trials(
+    out_dir, conditions, n_trials: int, seed: int, *, noise_mm: float = 0.3
+) -> list:
+    """Write ``n_trials`` synthetic trials per condition as ``<key>_trial<NN>.csv`` in
+    ``out_dir`` (canonical CSV layout); trial i of condition c uses seed ``seed + 1000 c + i``.
+
+    Returns the written paths.
+    """
+    from pathlib import Path
+
+    from cortexmodel.analysis.recording import write_trial_csv
+
+    paths = []
+    for c, key in enumerate(conditions):
+        for i in range(n_trials):
+            rec = synthetic_trial(key, seed=seed + 1000 * c + i, noise_mm=noise_mm)
+            path = Path(out_dir) / f"{rec.condition}_trial{i + 1:02d}.csv"
+            paths.append(write_trial_csv(path, rec.time_s, rec.markers))
+    return paths

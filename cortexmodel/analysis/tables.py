@@ -119,7 +119,7 @@ def write_tables(
         markdown = table_markdown(name, summary, counts)
         written.append(write_text_atomic(out_dir / f"{name}.md", markdown))
         sections.append(markdown)
-    written.append(write_text_atomic(out_dir / "tables.md", "\n".join(sections)))
+    written.append(write_text_atomic(out_dir / "tables.md", "\n\n".join(sections)))
     return written
 
 
