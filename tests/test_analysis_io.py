@@ -211,3 +211,20 @@ def test_manifest_errors(tmp_path):
     write_trial_csv(tmp_path / "unlabelled.csv", rec.time_s, rec.markers)
     with pytest.raises(ValidationError, match="no condition for this trial"):
         load_recordings([tmp_path / "unlabelled.csv"])
+
+
+def test_recording_validates_markers_and_rate():
+    rec = synthetic_trial("R-4-45-MM", seed=0)
+    markers = dict(rec.markers)
+    del markers["wrist"]
+    with pytest.raises(ValidationError, match=r"sim\.csv > wrist: marker .wrist. is missing"):
+        Recording(markers, 200.0, source="sim.csv")
+    markers = dict(rec.markers)
+    markers["thumb"] = markers["thumb"][:, :2]
+    with pytest.raises(ValidationError, match=r"thumb.*\(N, 3\) array in mm"):
+        Recording(markers, 200.0, source="sim.csv")
+    with pytest.raises(ValidationError, match="sampling rate"):
+        Recording(rec.markers, 0.0, source="sim.csv")
+    with pytest.raises(ValidationError, match=r"sim\.csv.*bad condition key"):
+        Recording(rec.markers, 200.0, source="sim.csv", condition="R-4-60-MM")
+    assert not rec.markers["thumb"].flags.writeable  # recordings are read-only data

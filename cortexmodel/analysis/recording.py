@@ -106,7 +106,8 @@ class Recording:
         if self.condition is not None:
             from cortexmodel.analysis.conditions import parse_condition
 
-            object.__setattr__(self, "condition", parse_condition(self.condition).key)
+            key = parse_condition(self.condition, file=self.source).key
+            object.__setattr__(self, "condition", key)
         object.__setattr__(self, "markers", fixed)
         object.__setattr__(self, "sampling_hz", float(self.sampling_hz))
         object.__setattr__(self, "n_samples", int(n or 0))
