@@ -1,0 +1,16 @@
+# The Waterloo experiment of Iberall (1987), chapter IV section 1 (figure 16): one subject
+# reaching for a dowel 12 mm in diameter, 110 mm above the table and 450 mm from its edge.
+# 32 conditions = 2 dowel lengths x 2 orientations x 2 object positions x 2 start positions
+# x 2 start postures. 10 trials were run per condition and the last 5 recorded.
+name: waterloo
+description: "The 32 conditions of chapter IV, 5 recorded trials each, with trial-to-trial variability from the seed."
+factors:
+  dowel_lengths_mm: [40, 80]
+  orientations_deg: [45, 90]
+  object_positions: [midline, shoulder]
+  start_positions: [midline, shoulder]
+  start_postures: [relaxed, touching]
+trials_per_condition: 5
+seed: 1987
+trial_parameters: {}
+calibration_conditions: []

@@ -1,0 +1,60 @@
+"""``cortexmodel run``: simulate an experiment config, analyse it and write the report."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "run", help="simulate an experiment config (e.g. configs/waterloo.yaml)"
+    )
+    p.add_argument("config", type=Path, help="experiment config (YAML)")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--seed", type=int, default=None, help="override the config's seed")
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=os.cpu_count() or 1,
+        help="worker processes (default: all cores)",
+    )
+    p.add_argument("--no-figures", action="store_true", help="skip the analysis figures")
+    p.add_argument("--json", action="store_true", help="print summary.json to stdout")
+    p.set_defaults(func=_run)
+    from cortexmodel.circuit.commands import EXTRA_VALIDATORS
+    from cortexmodel.experiments.config import is_experiment_config
+
+    if not any(claims is is_experiment_config for claims, _ in EXTRA_VALIDATORS):
+        EXTRA_VALIDATORS.append((is_experiment_config, _validate_config))
+
+
+def _validate_config(path: Path) -> str:
+    from cortexmodel.experiments.config import load_experiment
+
+    config = load_experiment(path)
+    n_keys, n_trials = len(config.condition_keys()), config.trials_per_condition
+    return f"{path}: ok (experiment {config.name!r}, {n_keys} conditions x {n_trials} trials)"
+
+
+def _run(args) -> int:
+    from cortexmodel.experiments.config import load_experiment
+    from cortexmodel.experiments.runner import run_experiment
+
+    config = load_experiment(args.config)
+    if args.jobs < 1:
+        from cortexmodel.errors import ValidationError
+
+        raise ValidationError("--jobs must be at least 1", field="--jobs")
+    outputs = run_experiment(
+        config, args.out, seed=args.seed, jobs=args.jobs, figures=not args.no_figures
+    )
+    print(
+        f"run: wrote {len(outputs['files'])} files to {args.out}; report: {outputs['report']}",
+        file=sys.stderr,
+    )
+    if args.json:
+        print(json.dumps(outputs["summary"], indent=2))
+    return 0

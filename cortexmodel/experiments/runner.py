@@ -1,0 +1,172 @@
+"""Run an experiment: simulate every trial, analyse the simulated markers, write the report.
+
+Each trial is written as soon as it is simulated (atomically, in the canonical CSV layout of
+:mod:`cortexmodel.analysis.recording`), so an interrupted run keeps what it finished. Trials
+run on a process pool with ``jobs`` workers; a progress bar goes to stderr.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from collections.abc import Callable, Mapping
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from cortexmodel.experiments.config import ExperimentConfig
+
+#: A trial simulator: (condition key, seed, parameter overrides) -> (time_s, markers in mm).
+TrialFunction = Callable[[str, int, Mapping[str, float]], tuple[np.ndarray, dict[str, np.ndarray]]]
+
+
+@dataclass(frozen=True)
+class TrialTask:
+    """One trial to simulate: its condition, index within the condition, and seed."""
+
+    condition: str
+    index: int
+    seed: int
+
+    @property
+    def filename(self) -> str:
+        return f"{self.condition}_trial{self.index + 1:02d}.csv"
+
+
+def plan_trials(config: ExperimentConfig, seed: int | None = None) -> list[TrialTask]:
+    """Every trial of the experiment, each with a seed derived from (seed, condition, index).
+
+    The derivation (numpy ``SeedSequence`` over the seed, the condition key's bytes and the
+    trial index) makes a trial's randomness independent of which other trials are run.
+    """
+    base = config.seed if seed is None else seed
+    tasks = []
+    for key in config.condition_keys():
+        key_words = list(key.encode())
+        for i in range(config.trials_per_condition):
+            state = np.random.SeedSequence([base, *key_words, i]).generate_state(1)[0]
+            tasks.append(TrialTask(key, i, int(state)))
+    return tasks
+
+
+def default_trial_function() -> TrialFunction:
+    """The model's trial simulation (:mod:`cortexmodel.sim`)."""
+    from cortexmodel.sim import simulate_markers
+
+    return simulate_markers
+
+
+class Progress:
+    """A one-line progress bar on stderr (a line per update when stderr is not a terminal)."""
+
+    def __init__(self, total: int, label: str, stream=sys.stderr) -> None:
+        self.total, self.label, self.stream = total, label, stream
+        self.done = 0
+        self.start = time.perf_counter()
+        self.tty = getattr(stream, "isatty", lambda: False)()
+        self._last_line = -1.0
+
+    def update(self, n: int = 1) -> None:
+        self.done += n
+        elapsed = time.perf_counter() - self.start
+        frac = self.done / self.total if self.total else 1.0
+        eta = elapsed / frac - elapsed if frac > 0 else 0.0
+        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
+        text = f"{self.label} [{bar}] {self.done}/{self.total} {elapsed:5.1f} s, eta {eta:4.1f} s"
+        if self.tty:
+            self.stream.write("\r" + text + ("\n" if self.done >= self.total else ""))
+        elif self.done >= self.total or elapsed - self._last_line >= 2.0:
+            self.stream.write(text + "\n")
+            self._last_line = elapsed
+        self.stream.flush()
+
+
+def _run_one(fn: TrialFunction, task: TrialTask, params: Mapping[str, float], out: str) -> str:
+    from cortexmodel.analysis.recording import write_trial_csv
+
+    time_s, markers = fn(task.condition, task.seed, params)
+    return str(write_trial_csv(Path(out) / task.filename, time_s, markers))
+
+
+def simulate_trials(
+    config: ExperimentConfig,
+    trials_dir: str | os.PathLike,
+    *,
+    seed: int | None = None,
+    jobs: int = 1,
+    trial_function: TrialFunction | None = None,
+    progress: bool = True,
+) -> list[Path]:
+    """Simulate every trial of ``config`` into ``trials_dir`` (one CSV per trial)."""
+    fn = trial_function or default_trial_function()
+    tasks = plan_trials(config, seed)
+    trials_dir = Path(trials_dir)
+    trials_dir.mkdir(parents=True, exist_ok=True)
+    params = dict(config.trial_parameters)
+    bar = Progress(len(tasks), "simulate") if progress else None
+    written: list[Path] = []
+    if jobs <= 1:
+        for task in tasks:
+            written.append(Path(_run_one(fn, task, params, str(trials_dir))))
+            if bar:
+                bar.update()
+        return written
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = [pool.submit(_run_one, fn, t, params, str(trials_dir)) for t in tasks]
+        for future in as_completed(futures):
+            written.append(Path(future.result()))
+            if bar:
+                bar.update()
+    return sorted(written)
+
+
+def run_experiment(
+    config: ExperimentConfig,
+    out_dir: str | os.PathLike,
+    *,
+    seed: int | None = None,
+    jobs: int = 1,
+    trial_function: TrialFunction | None = None,
+    progress: bool = True,
+    figures: bool = True,
+) -> dict:
+    """Simulate, analyse and report an experiment; returns ``{"summary", "files", "report"}``.
+
+    Writes ``out_dir/trials/`` (one CSV per trial), the analysis outputs of
+    :func:`cortexmodel.analysis.outputs.write_outputs` (``summary.json``, ``tables/``,
+    ``figures/``) and ``out_dir/report.md``.
+    """
+    import warnings
+
+    from cortexmodel.analysis.outputs import write_outputs
+    from cortexmodel.analysis.pipeline import AnalysisWarning, analyze_recordings, load_recordings
+    from cortexmodel.experiments.report import write_report
+
+    out_dir = Path(out_dir)
+    paths = simulate_trials(
+        config,
+        out_dir / "trials",
+        seed=seed,
+        jobs=jobs,
+        trial_function=trial_function,
+        progress=progress,
+    )
+    recordings = load_recordings([str(p) for p in paths], None)
+    bar = Progress(len(recordings), "analyse ") if progress else None
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", AnalysisWarning)
+        result = analyze_recordings(recordings, progress=(lambda *a: bar.update()) if bar else None)
+        outputs = write_outputs(result, out_dir, figures=figures)
+    report = write_report(
+        config,
+        outputs["summary"],
+        result,
+        out_dir / "report.md",
+        seed=config.seed if seed is None else seed,
+    )
+    outputs["files"].append(report)
+    outputs["report"] = report
+    return outputs
