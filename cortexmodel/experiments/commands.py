@@ -24,6 +24,17 @@ def register(subparsers) -> None:
     p.add_argument("--no-figures", action="store_true", help="skip the analysis figures")
     p.add_argument("--json", action="store_true", help="print summary.json to stdout")
     p.set_defaults(func=_run)
+
+    p = subparsers.add_parser("sweep", help="run a grid of lesions and parameters (resumable)")
+    p.add_argument("config", type=Path, help="sweep config (YAML)")
+    p.add_argument("--out", type=Path, required=True, help="output folder (resumes if it exists)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="local worker processes")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on a Dask distributed cluster, e.g. tcp://host:8786",
+    )
+    p.set_defaults(func=_sweep)
     from cortexmodel.circuit.commands import EXTRA_VALIDATORS
     from cortexmodel.experiments.config import is_experiment_config
 
@@ -57,4 +68,17 @@ def _run(args) -> int:
     )
     if args.json:
         print(json.dumps(outputs["summary"], indent=2))
+    return 0
+
+
+def _sweep(args) -> int:
+    from cortexmodel.experiments.sweep import load_sweep, run_sweep
+
+    config = load_sweep(args.config)
+    result = run_sweep(config, args.out, jobs=args.jobs, scheduler=args.scheduler)
+    print(
+        f"sweep: {len(result['executed'])} runs done, {len(result['skipped'])} already done; "
+        f"summary: {result['summary']}",
+        file=sys.stderr,
+    )
     return 0

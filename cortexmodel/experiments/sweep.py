@@ -1,0 +1,259 @@
+"""Sweeps: a grid of lesions, severities and trial parameters over Waterloo conditions.
+
+Every run of the grid is a :class:`RunSpec`, plain data with a key derived from its content
+(lesions, parameters, condition, trial index, seed). A run's result is written atomically to
+``DIR/runs/<key>.json`` as soon as it finishes, so a sweep that is killed keeps what it
+finished; run again, it skips those runs and does only the rest. The tidy ``summary.csv`` has
+one row per run. Runs go to a local process pool, or to a Dask distributed cluster when a
+scheduler address is given; both give the same results.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import importlib
+import io
+import itertools
+import json
+import os
+import warnings
+from collections.abc import Callable, Mapping
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pydantic
+
+from cortexmodel.analysis.conditions import parse_condition
+from cortexmodel.config import Description, load_yaml_model
+from cortexmodel.errors import CortexmodelError, ValidationError
+from cortexmodel.experiments.runner import Progress
+from cortexmodel.io import write_json_atomic, write_text_atomic
+
+DEFAULT_RUN = "cortexmodel.experiments.lesion_runs:run_lesion_trial"
+
+
+class SweepConfig(Description):
+    """A sweep: conditions x trials x lesion sets x severities x parameter values.
+
+    Attributes
+    ----------
+    lesions
+        Lesion sets: ``intact``, an area (``SMA``) or a list of areas lesioned together.
+    severities
+        Severities in [0, 1] applied to every non-intact lesion set.
+    parameters
+        Trial parameter name (with its unit) -> values to sweep.
+    run
+        The run function, ``module:function``, taking a :class:`RunSpec` and returning a flat
+        dict of metrics (numbers, strings, booleans).
+    """
+
+    name: str
+    conditions: tuple[str, ...] = pydantic.Field(min_length=1)
+    trials_per_condition: int = pydantic.Field(default=1, ge=1, le=100)
+    seed: int = pydantic.Field(default=0, ge=0)
+    lesions: tuple[str | tuple[str, ...], ...] = ("intact",)
+    severities: tuple[pydantic.confloat(ge=0.0, le=1.0), ...] = (1.0,)
+    parameters: dict[str, tuple[float, ...]] = pydantic.Field(default_factory=dict)
+    run: str = DEFAULT_RUN
+
+    @pydantic.field_validator("conditions")
+    @classmethod
+    def _keys(cls, keys):
+        for key in keys:
+            parse_condition(key)
+        return keys
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of a sweep (plain, picklable data)."""
+
+    condition: str
+    trial: int
+    seed: int
+    lesions: tuple[tuple[str, float], ...] = ()
+    parameters: tuple[tuple[str, float], ...] = ()
+
+    @property
+    def key(self) -> str:
+        """A content hash: the same run always gets the same key."""
+        text = json.dumps(asdict(self), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    @property
+    def lesion_label(self) -> str:
+        return "+".join(a for a, _ in self.lesions) or "intact"
+
+    @property
+    def severity(self) -> float:
+        return max((s for _, s in self.lesions), default=0.0)
+
+
+def load_sweep(path: str | os.PathLike) -> SweepConfig:
+    """Read and validate a sweep config; the run function must be importable."""
+    config = load_yaml_model(SweepConfig, path, obj="sweep")
+    try:
+        resolve_run(config.run)
+    except CortexmodelError as err:
+        raise ValidationError(str(err), file=str(path), obj="sweep", field="run") from None
+    return config
+
+
+def resolve_run(name: str) -> Callable[[RunSpec], Mapping[str, Any]]:
+    """Import a run function given as ``module:function``."""
+    module, _, func = name.partition(":")
+    try:
+        fn = getattr(importlib.import_module(module), func)
+    except (ImportError, AttributeError, ValueError) as err:
+        raise CortexmodelError(f"cannot import run function {name!r} ({err})") from None
+    return fn
+
+
+def plan_runs(config: SweepConfig) -> list[RunSpec]:
+    """Every run of the grid, in a stable order. Intact runs are not repeated per severity.
+
+    Trial seeds depend only on (seed, condition, trial), so intact and lesioned runs share them.
+    """
+    sets = []
+    for entry in config.lesions:
+        areas = (entry,) if isinstance(entry, str) else tuple(entry)
+        areas = tuple(a for a in areas if a != "intact")
+        if not areas:
+            sets.append(())
+        else:
+            sets += [tuple((a, float(s)) for a in areas) for s in config.severities]
+    sets = list(dict.fromkeys(sets))
+    names = sorted(config.parameters)
+    grids = [
+        tuple(zip(names, values, strict=True))
+        for values in itertools.product(*(config.parameters[n] for n in names))
+    ]
+    runs = []
+    for key in config.conditions:
+        for trial in range(config.trials_per_condition):
+            seed = int(
+                np.random.SeedSequence([config.seed, *key.encode(), trial]).generate_state(1)[0]
+            )
+            for lesion_set in sets:
+                for params in grids:
+                    runs.append(RunSpec(key, trial, seed, lesion_set, params))
+    return runs
+
+
+def _execute(run_name: str, spec: RunSpec) -> dict[str, Any]:
+    return dict(resolve_run(run_name)(spec))
+
+
+def _read_done(path: Path) -> dict | None:
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def run_sweep(
+    config: SweepConfig,
+    out_dir: str | os.PathLike,
+    *,
+    jobs: int = 1,
+    scheduler: str | None = None,
+    scheduler_timeout_s: float = 10.0,
+    progress: bool = True,
+) -> dict:
+    """Run (or resume) a sweep.
+
+    Returns
+    -------
+    dict
+        ``{"executed": [keys run now], "skipped": [keys already done], "summary": path}``.
+    """
+    out_dir = Path(out_dir)
+    runs_dir = out_dir / "runs"
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    plan = plan_runs(config)
+    write_json_atomic(
+        out_dir / "sweep.json",
+        {"config": config.model_dump(mode="json"), "runs": [r.key for r in plan]},
+    )
+    pending, skipped = [], []
+    for spec in plan:
+        path = runs_dir / f"{spec.key}.json"
+        if path.exists() and _read_done(path) is not None:
+            skipped.append(spec.key)
+        else:
+            if path.exists():
+                warnings.warn(f"{path}: unreadable result, running it again", stacklevel=2)
+            pending.append(spec)
+    bar = Progress(len(pending), f"sweep {config.name}") if progress and pending else None
+    executed = []
+
+    def record(spec: RunSpec, metrics: Mapping[str, Any]) -> None:
+        write_json_atomic(
+            runs_dir / f"{spec.key}.json", {"run": asdict(spec), "metrics": dict(metrics)}
+        )
+        executed.append(spec.key)
+        if bar:
+            bar.update()
+
+    if scheduler:
+        _run_dask(config.run, pending, scheduler, record, scheduler_timeout_s)
+    elif jobs <= 1:
+        for spec in pending:
+            record(spec, _execute(config.run, spec))
+    else:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = {pool.submit(_execute, config.run, spec): spec for spec in pending}
+            for future in as_completed(futures):
+                record(futures[future], future.result())
+    summary = write_summary(plan, runs_dir, out_dir / "summary.csv")
+    return {"executed": executed, "skipped": skipped, "summary": summary}
+
+
+def _run_dask(
+    run_name: str, pending: list[RunSpec], address: str, record, timeout_s: float
+) -> None:
+    try:
+        from distributed import Client
+        from distributed import as_completed as dask_completed
+    except ImportError as err:  # pragma: no cover - distributed is a dependency
+        raise CortexmodelError(f"--scheduler needs dask.distributed ({err})") from None
+    try:
+        client = Client(address, timeout=f"{timeout_s}s")
+    except (OSError, TimeoutError) as err:
+        raise CortexmodelError(f"cannot reach the Dask scheduler at {address} ({err})") from None
+    with client:
+        futures = client.map(_execute, [run_name] * len(pending), pending, pure=False)
+        spec_of = {f.key: s for f, s in zip(futures, pending, strict=True)}
+        for future in dask_completed(futures):
+            record(spec_of[future.key], future.result())
+
+
+def write_summary(plan: list[RunSpec], runs_dir: Path, path: Path) -> Path:
+    """The tidy summary: one row per run of ``plan`` (in plan order), written atomically."""
+    rows = []
+    for spec in plan:
+        data = _read_done(runs_dir / f"{spec.key}.json")
+        if data is None:
+            raise CortexmodelError(f"run {spec.key} has no result in {runs_dir}")
+        row = {
+            "key": spec.key,
+            "condition": spec.condition,
+            "trial": spec.trial,
+            "seed": spec.seed,
+            "lesion": spec.lesion_label,
+            "severity": spec.severity,
+        }
+        row.update({f"param_{k}": v for k, v in spec.parameters})
+        row.update(data["metrics"])
+        rows.append(row)
+    columns = list(dict.fromkeys(c for row in rows for c in row))
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return write_text_atomic(path, buffer.getvalue())

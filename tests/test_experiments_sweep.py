@@ -1,0 +1,142 @@
+"""Sweeps: grid planning, atomic per-run results, resume after a kill, and Dask = process pool."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from cortexmodel.errors import ValidationError
+from cortexmodel.experiments.sweep import load_sweep, plan_runs, run_sweep
+
+TESTS = Path(__file__).resolve().parent
+
+
+@pytest.fixture(autouse=True)
+def toy_on_path(monkeypatch):
+    monkeypatch.syspath_prepend(str(TESTS))
+    monkeypatch.setenv(
+        "PYTHONPATH", os.pathsep.join([str(TESTS), os.environ.get("PYTHONPATH", "")])
+    )
+
+
+def sweep_file(tmp_path, **extra):
+    data = {
+        "name": "toy",
+        "conditions": ["R-4-45-MS", "R-4-90-SS"],
+        "trials_per_condition": 2,
+        "seed": 3,
+        "lesions": ["intact", "SMA", ["SMA", "area5"]],
+        "severities": [0.5, 1.0],
+        "parameters": {"gain_ratio": [1.0, 2.0]},
+        "run": "sweep_toy:toy_run",
+    }
+    data.update(extra)
+    path = tmp_path / "sweep.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def read_rows(path):
+    with open(path) as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_plan_covers_the_grid_once(tmp_path):
+    runs = plan_runs(load_sweep(sweep_file(tmp_path)))
+    # 2 conditions x 2 trials x (intact + 2 lesion sets x 2 severities) x 2 parameter values
+    assert len(runs) == 2 * 2 * (1 + 2 * 2) * 2
+    assert len({r.key for r in runs}) == len(runs)
+    intact = [r for r in runs if not r.lesions]
+    lesioned = [r for r in runs if r.lesions]
+    assert {(r.condition, r.trial, r.seed) for r in intact} == {
+        (r.condition, r.trial, r.seed) for r in lesioned
+    }
+
+
+def test_bad_sweep_configs_are_named(tmp_path):
+    with pytest.raises(ValidationError) as info:
+        load_sweep(sweep_file(tmp_path, severities=[1.5]))
+    assert info.value.field == "severities[0]"
+    with pytest.raises(ValidationError) as info:
+        load_sweep(sweep_file(tmp_path, run="nowhere:nothing"))
+    assert info.value.field == "run"
+
+
+def test_local_sweep_writes_one_row_per_run_and_resumes_to_nothing(tmp_path):
+    config = load_sweep(sweep_file(tmp_path))
+    first = run_sweep(config, tmp_path / "out", jobs=2, progress=False)
+    rows = read_rows(first["summary"])
+    assert len(rows) == len(plan_runs(config)) == len(first["executed"])
+    assert {
+        "key",
+        "condition",
+        "trial",
+        "seed",
+        "lesion",
+        "severity",
+        "param_gain_ratio",
+        "score",
+    } <= set(rows[0])
+    again = run_sweep(config, tmp_path / "out", progress=False)
+    assert again["executed"] == [] and len(again["skipped"]) == len(rows)
+    assert read_rows(again["summary"]) == rows
+
+
+def test_killed_sweep_resumes_without_losing_or_repeating(tmp_path):
+    path = sweep_file(tmp_path)
+    config = load_sweep(path)
+    out = tmp_path / "killed"
+    log = tmp_path / "log.txt"
+    env = dict(os.environ, TOY_RUN_DELAY_S="0.05", TOY_RUN_LOG=str(log))
+    code = (
+        "import sys; from cortexmodel.experiments.sweep import load_sweep, run_sweep; "
+        f"run_sweep(load_sweep({str(path)!r}), {str(out)!r}, progress=False)"
+    )
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env)
+    deadline = time.time() + 30
+    while time.time() < deadline and len(list((out / "runs").glob("*.json"))) < 10:
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done_before = {p.stem for p in (out / "runs").glob("*.json")}
+    assert 10 <= len(done_before) < len(plan_runs(config))
+    resumed = run_sweep(config, out, progress=False)
+    assert set(resumed["skipped"]) == done_before
+    assert not done_before & set(resumed["executed"])
+    assert done_before | set(resumed["executed"]) == {r.key for r in plan_runs(config)}
+    reference = run_sweep(config, tmp_path / "uninterrupted", progress=False)
+    assert read_rows(resumed["summary"]) == read_rows(reference["summary"])
+
+
+@pytest.mark.slow
+def test_dask_local_cluster_equals_process_pool(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    config = load_sweep(sweep_file(tmp_path))
+    local = run_sweep(config, tmp_path / "local", jobs=2, progress=False)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        remote = run_sweep(
+            config, tmp_path / "dask", scheduler=cluster.scheduler_address, progress=False
+        )
+    assert read_rows(remote["summary"]) == read_rows(local["summary"])
+
+
+def test_unreachable_scheduler_is_a_clean_error(tmp_path):
+    from cortexmodel.errors import CortexmodelError
+
+    config = load_sweep(sweep_file(tmp_path, conditions=["R-4-45-MS"], trials_per_condition=1))
+    with pytest.raises(CortexmodelError, match="scheduler"):
+        run_sweep(
+            config,
+            tmp_path / "x",
+            scheduler="tcp://127.0.0.1:9",
+            scheduler_timeout_s=1.0,
+            progress=False,
+        )
