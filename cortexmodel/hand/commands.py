@@ -32,9 +32,9 @@ def register(subparsers) -> None:
 def summary(maps) -> dict:
     """Totals and peak cells of the maps, as plain data (used by ``--json``)."""
     out = {"object_mm": maps.object_mm, "epsilon_rad": maps.epsilon_rad,
-           "grid": {"r_mm": [round(float(maps.r_edges_mm[0]), 9),
+           "grid": {"r_mm": [round(float(maps.r_edges_mm[0]), 9) + 0.0,
                              round(float(maps.r_edges_mm[-1]), 9)],
-                    "phi_rad": [round(float(maps.phi_edges_rad[0]), 9),
+                    "phi_rad": [round(float(maps.phi_edges_rad[0]), 9) + 0.0,
                                 round(float(maps.phi_edges_rad[-1]), 9)],
                     "shape": list(maps.I_T.shape)}}
     for name in ("I_T", "I_F", "K_T", "K_F"):
