@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cortexmodel.errors import ValidationError
 from cortexmodel.paths import PROJECT_DIR
 from cortexmodel.selector.equations import NEIGHBOUR_OFFSETS, PARAM_NAMES, Problem, RunState
 
@@ -75,7 +76,6 @@ rF : 1
 fT : 1
 fF : 1
 mov : 1
-bad : 1
 nbT : 1
 nbF : 1
 I_T : 1 (constant)
@@ -95,11 +95,12 @@ act : 1 (linked)
 LINKED_MEMBER_PARAMS = tuple(p for p in PARAM_NAMES if p not in ("row_norm", "col_norm"))
 
 SMOOTH = "clip((X - h0) / (h1 - h0), 0, 1)**2 * (3 - 2 * clip((X - h0) / (h1 - h0), 0, 1))"
+# a cell's status: 1 if moving, + BAD_FLAG if diverged; summed per member in one pass
+BAD_FLAG = 2**20
 RATES_CODE = """
 rT = -T + W0_T*fT + W1_T*nbT + K_T*fF + WI_T*I_T - Wg_T*(clip(U_r - h0, 0, inf) + clip(V_c - h0, 0, inf)) - Wgl_T*clip(GT_m - h0, 0, inf)
 rF = -F + W0_F*fF + W1_F*nbF + K_F*fT + WI_F*I_F - Wg_F*(clip(X_r - h0, 0, inf) + clip(Y_c - h0, 0, inf)) - Wgl_F*clip(GF_m - h0, 0, inf)
-mov = int(abs(rT) > tol or abs(rF) > tol)
-bad = int(not (abs(T) < bound and abs(F) < bound))
+mov = int(abs(rT) > tol or abs(rF) > tol) + BAD_FLAG * int(not (abs(T) < bound and abs(F) < bound))
 """  # noqa: E501
 MEMBER_EQS = (
     "\n".join(f"{p} : 1 (constant)" for p in PARAM_NAMES)
@@ -119,6 +120,8 @@ bound : 1 (constant)
 """
 )
 MONITOR_CODE = """
+nbad = int(nmov > BAD_FLAG - 0.5)
+nmov = nmov - BAD_FLAG * nbad
 quiet = (quiet + 1) * int(nmov < 0.5)
 diverged = diverged + int(nbad > 0.5 and done < 0.5)
 newly = int(done < 0.5 and nbad < 0.5 and quiet >= window_steps)
@@ -178,7 +181,10 @@ def _build(b2, problem: Problem, record: bool, standalone: bool) -> _Built:
     dt = problem.dt_tau * problem.tau_s * b2.second
     clock = b2.Clock(dt=dt, name="avs_clock")
     idx = _indices(problem)
-    ns = {"tau_unit": problem.tau_s * b2.second, "inf": np.inf, "n_members": float(B)}
+    if n_r * n_phi >= BAD_FLAG:
+        raise ValidationError(f"grid {n_r} x {n_phi} too large for one member", field="I_T")
+    ns = {"tau_unit": problem.tau_s * b2.second, "inf": np.inf, "n_members": float(B),
+          "BAD_FLAG": float(BAD_FLAG)}
 
     members = b2.NeuronGroup(B, MEMBER_EQS, clock=clock, name="avs_members", namespace=ns,
                              order=10)
@@ -217,8 +223,7 @@ def _build(b2, problem: Problem, record: bool, standalone: bool) -> _Built:
                            namespace=ns)
     to_pools.connect(i=idx["pool_pre"], j=idx["pool_post"])
     rates = cells.run_regularly(RATES_CODE, when="groups", order=2, name="avs_rates")
-    to_members = b2.Synapses(cells, members, "nmov_post = mov_pre : 1 (summed)\n"
-                             "nbad_post = bad_pre : 1 (summed)", clock=clock,
+    to_members = b2.Synapses(cells, members, "nmov_post = mov_pre : 1 (summed)", clock=clock,
                              name="avs_to_members", namespace=ns)
     to_members.connect(i=np.arange(B * n_r * n_phi, dtype=np.int32), j=idx["member"])
     monitor_code = members.run_regularly(MONITOR_CODE, when="groups", order=4,
@@ -329,8 +334,6 @@ def run_brian2(problem: Problem, target: str = "cpp_standalone",
     The model is the same for every target; only where and how the code runs differs.
     """
     if target not in TARGETS:
-        from cortexmodel.errors import ValidationError
-
         raise ValidationError(f"unknown Brian2 target {target!r}", field="target",
                               allowed=TARGETS)
     b2 = import_brian2()
