@@ -7,20 +7,13 @@ import sys
 import pytest
 import yaml
 
+from cortexmodel.analysis.pipeline import SNAPSHOT_MEASURES
 from cortexmodel.analysis.synthetic import synthetic_trial
 from cortexmodel.errors import ValidationError
 from cortexmodel.experiments import load_experiment, plan_trials, run_experiment
 from cortexmodel.paths import CONFIGS_DIR, load_reference
 
-SNAPSHOT_KEYS = (
-    "phi_rad",
-    "wrist_angle_rad",
-    "vf1_length_mm",
-    "vf1_angle_rad",
-    "vf2_length_mm",
-    "vf2_angle_rad",
-    "r_mm",
-)
+SNAPSHOT_KEYS = SNAPSHOT_MEASURES
 
 
 def synthetic_markers(condition, seed, params):

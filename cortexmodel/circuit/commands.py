@@ -63,7 +63,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_graph)
 
     p = subparsers.add_parser("figures", help="regenerate the reference figures in figures/")
-    p.add_argument("--out", type=Path, default=None, help="folder (default: the project's figures/)")
+    p.add_argument("--out", type=Path, default=None, help="folder (default: figures/)")
     p.add_argument("--only", action="append", default=[], metavar="PART",
                    help="only this part (circuit, hand, selector, sim); repeatable")
     p.set_defaults(func=_figures)
@@ -86,20 +86,9 @@ def _areas(args) -> int:
             )
         )
         return 0
-    order = [
-        "parietal",
-        "frontal",
-        "motor",
-        "somatosensory",
-        "visual",
-        "thalamus",
-        "basal ganglia",
-        "brainstem",
-        "cerebellum",
-        "spinal",
-        "periphery",
-    ]
-    rows.sort(key=lambda a: (order.index(a.system), a.id))
+    from cortexmodel.circuit.spec import SYSTEMS
+
+    rows.sort(key=lambda a: (SYSTEMS.index(a.system), a.id))
     width = max(len(a.id) for a in rows)
     for a in rows:
         schemas = ", ".join(a.schemas) or "-"

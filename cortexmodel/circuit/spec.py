@@ -9,24 +9,13 @@ outgoing connections as drawn in figures 36, 37 and 39.
 from __future__ import annotations
 
 import re
-from typing import Literal
+from typing import Literal, get_args
 
 import pydantic
 
 from cortexmodel.config import Description
 
 #: Schemas of the coordinated control program that areas contribute to (figures 11, 27, 40).
-SCHEMAS = (
-    "Visual Location",
-    "Visual Size",
-    "Visual Orientation",
-    "Approach Vector Selector",
-    "Orient Trunk",
-    "Move Arm",
-    "Orient Wrist",
-    "Preshape",
-    "Enclose",
-)
 Schema = Literal[
     "Visual Location",
     "Visual Size",
@@ -38,21 +27,9 @@ Schema = Literal[
     "Preshape",
     "Enclose",
 ]
+SCHEMAS: tuple[str, ...] = get_args(Schema)
 
 #: Systems, used to group areas in the diagram (figure 37 layout) and in listings.
-SYSTEMS = (
-    "parietal",
-    "frontal",
-    "motor",
-    "somatosensory",
-    "visual",
-    "thalamus",
-    "basal ganglia",
-    "brainstem",
-    "cerebellum",
-    "spinal",
-    "periphery",
-)
 System = Literal[
     "parietal",
     "frontal",
@@ -66,6 +43,7 @@ System = Literal[
     "spinal",
     "periphery",
 ]
+SYSTEMS: tuple[str, ...] = get_args(System)
 
 #: Unit suffixes a parameter name must end with. Dimensionless numbers say so (gain, ratio, ...).
 UNIT_SUFFIXES = (
