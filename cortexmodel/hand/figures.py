@@ -211,3 +211,13 @@ def make_reference_figures(out_dir: pathlib.Path) -> list[pathlib.Path]:
     paths.append(plot_solution_maps(maps, out_dir / "hand_fig31_solution_maps.png",
                                     kinematic=False, hand_name=hand.name))
     return paths
+
+
+if __name__ == "__main__":  # python -m cortexmodel.hand.figures [OUT_DIR]
+    import sys
+
+    from cortexmodel.paths import FIGURES_DIR
+
+    target = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else FIGURES_DIR
+    for written in make_reference_figures(target):
+        print(written)
