@@ -93,19 +93,19 @@ def test_killed_sweep_resumes_without_losing_or_repeating(tmp_path):
     config = load_sweep(path)
     out = tmp_path / "killed"
     log = tmp_path / "log.txt"
-    env = dict(os.environ, TOY_RUN_DELAY_S="0.05", TOY_RUN_LOG=str(log))
+    env = dict(os.environ, TOY_RUN_DELAY_S="0.2", TOY_RUN_LOG=str(log))
     code = (
         "import sys; from cortexmodel.experiments.sweep import load_sweep, run_sweep; "
         f"run_sweep(load_sweep({str(path)!r}), {str(out)!r}, progress=False)"
     )
     proc = subprocess.Popen([sys.executable, "-c", code], env=env)
     deadline = time.time() + 30
-    while time.time() < deadline and len(list((out / "runs").glob("*.json"))) < 10:
+    while time.time() < deadline and len(list((out / "runs").glob("*.json"))) < 5:
         time.sleep(0.02)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     done_before = {p.stem for p in (out / "runs").glob("*.json")}
-    assert 10 <= len(done_before) < len(plan_runs(config))
+    assert 5 <= len(done_before) < len(plan_runs(config))
     resumed = run_sweep(config, out, progress=False)
     assert set(resumed["skipped"]) == done_before
     assert not done_before & set(resumed["executed"])
