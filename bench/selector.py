@@ -1,0 +1,106 @@
+"""Benchmark of the Approach Vector Selector: numpy reference vs the Brian2 network.
+
+Cases (issue 3/6): (a) one 20 x 20 run to convergence, (b) a batch of 1000 runs, (c) one
+200 x 200 field. For each, the numpy reference time, the Brian2 cold time (first run of that
+network structure, code generation and compilation included) and warm time (rerun with new
+inputs, no compilation), and their ratio. By default the Brian2 cache is a fresh temporary
+directory, so "cold" really compiles; ``--cache project`` uses ``.brian_cache``.
+
+    python bench/selector.py [--json] [--target cpp_standalone] [--cache fresh|project]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+import warnings
+
+import numpy as np
+
+
+def log(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
+def inputs_for(case, rng):
+    from cortexmodel.selector.synthetic import bumps
+
+    if case == "batch1000":
+        out = []
+        for _ in range(1000):
+            c1 = rng.uniform(3, 16, 2)
+            c2 = rng.uniform(3, 16, 2)
+            I_T = bumps((20, 20), [c1, c2], [rng.uniform(15, 25), rng.uniform(8, 14)], 2.0)
+            out.append((I_T, np.round(0.8 * I_T)))
+        return out, 20
+    n = 20 if case == "single" else 200
+    scale = n / 20
+    I_T = bumps((n, n), [(13 * scale, 7 * scale), (5 * scale, 14 * scale)], [25.0, 18.0],
+                2.0 * scale)
+    return [(I_T, np.round(0.8 * I_T))], n
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--target", default="cpp_standalone")
+    parser.add_argument("--cache", choices=("fresh", "project"), default="fresh")
+    args = parser.parse_args(argv)
+    if args.cache == "fresh":
+        os.environ["CORTEXMODEL_BRIAN_CACHE"] = tempfile.mkdtemp(prefix="avs_bench_")
+    warnings.simplefilter("ignore")
+    t_import = time.perf_counter()
+    from cortexmodel.selector import load_selector_params, select_batch
+    from cortexmodel.selector.synthetic import reference_axes
+
+    params = load_selector_params()
+    rng = np.random.default_rng(0)
+    out: dict[str, float | int | str] = {"target": args.target, "cache": args.cache,
+                                         "cpus": os.cpu_count() or 0}
+    for case in ("single", "batch1000", "big"):
+        inputs, n = inputs_for(case, rng)
+        r_mm, phi_rad = reference_axes(n, n)
+        t = time.perf_counter()
+        ref = select_batch(inputs, r_mm, phi_rad, params, backend="numpy")
+        out[f"numpy_{case}_s"] = time.perf_counter() - t
+        t = time.perf_counter()
+        select_batch(inputs, r_mm, phi_rad, params, backend="brian2", target=args.target)
+        out[f"{case}_cold_s"] = time.perf_counter() - t
+        if case == "single":
+            out["cold_first_run_s"] = time.perf_counter() - t_import
+        t = time.perf_counter()
+        got = select_batch(inputs, r_mm, phi_rad, params, backend="brian2", target=args.target)
+        out[f"{case}_warm_s"] = time.perf_counter() - t
+        out[f"{case}_ratio_numpy_over_brian2_warm"] = out[f"numpy_{case}_s"] / out[
+            f"{case}_warm_s"]
+        out[f"{case}_steps"] = max(r.steps for r in ref)
+        same = all(a.winner == b.winner for a, b in zip(ref, got, strict=True))
+        out[f"{case}_same_winners"] = same
+        log(f"{case}: numpy {out[f'numpy_{case}_s']:.3f} s, brian2 cold "
+            f"{out[f'{case}_cold_s']:.2f} s, warm {out[f'{case}_warm_s']:.3f} s")
+    for case in ("single", "batch1000", "big"):
+        out[f"numpy_{case}_warm_s"] = out[f"numpy_{case}_s"]
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(f"Approach Vector Selector benchmark (Brian2 target {args.target}, "
+          f"{out['cpus']} CPUs, cache {args.cache})")
+    print(f"{'case':<22}{'numpy s':>10}{'brian2 cold s':>15}{'brian2 warm s':>15}"
+          f"{'numpy/brian2':>14}{'steps':>8}")
+    names = {"single": "(a) 20x20, one run", "batch1000": "(b) 1000 x 20x20",
+             "big": "(c) 200x200, one run"}
+    for case, label in names.items():
+        print(f"{label:<22}{out[f'numpy_{case}_s']:>10.3f}{out[f'{case}_cold_s']:>15.2f}"
+              f"{out[f'{case}_warm_s']:>15.3f}"
+              f"{out[f'{case}_ratio_numpy_over_brian2_warm']:>14.2f}{out[f'{case}_steps']:>8}")
+    print(f"cold first run in this process (imports, code generation, compile, run): "
+          f"{out['cold_first_run_s']:.2f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
