@@ -17,6 +17,7 @@ lesion:
   deficit: "Temporary deficits in the visually guided orientation of the fingers [Moll and Kuypers 1977] (section VI.4)."
   literature: [periarcuate_APA]
   prediction: false
+behaviour: {kind: opposition_space}
 connections:
   - {target: MI, strength: dense, reciprocal: true, citations: [MS79, SS84], section: "VI.4", note: "into the arm-hand region of MI; a strong output from the caudal bank of the arcuate sulcus"}
   - {target: SMA, strength: dense, reciprocal: true, citations: [SS84], section: "VI.4"}

@@ -16,6 +16,7 @@ lesion:
   deficit: "Chapter VI reports no ablation finding for this structure."
   literature: []
   prediction: false
+behaviour: {kind: dorsal_column}
 connections:
   - {target: VPLc, strength: dense, reciprocal: false, citations: [], section: "VI", tract: "medial lemniscus"}
   - {target: DCbN, strength: dense, reciprocal: false, citations: [], section: "VI", note: "dorsal column nuclei cells send fibres to the cerebellum"}

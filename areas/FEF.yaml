@@ -17,6 +17,7 @@ lesion:
   deficit: "No approach vector is selected, so reaching is not released or is misplaced; the FEF normally suppresses reaching until the trunk is oriented [Humphrey 1979] (section VI.6)."
   literature: [FEF]
   prediction: false
+behaviour: {kind: approach_vector}
 connections:
   - {target: area7, strength: dense, reciprocal: true, citations: [PK69], section: "VI.6"}
   - {target: PM, strength: dense, reciprocal: true, citations: [PK69, K78], section: "VI.4", note: "through area 9"}

@@ -18,6 +18,7 @@ lesion:
   deficit: "Pyramidal lesion: loss of fractionated finger movements and of the precision grip; whole-hand grasping, running and climbing survive through extrapyramidal paths [Lawrence and Kuypers 1968; Brinkman and Kuypers 1972]; removal of the index-thumb area permanently abolishes fine discriminating movements [Phillips 1966] (section VI.2)."
   literature: [pyramidal_tract_MI, motor_cortex_index_thumb_area]
   prediction: false
+behaviour: {kind: motor_cortex}
 connections:
   - {target: area1, strength: dense, reciprocal: true, citations: [JP70, JCH78, JW77], section: "VI.1"}
   - {target: area2, strength: dense, reciprocal: true, citations: [JP70, JCH78, JW77], section: "VI.1"}

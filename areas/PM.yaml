@@ -12,10 +12,13 @@ signals:
   receives: [desired_wrist_location, grasp_command, vf_requirements]
 parameters:
   time_constant_s: 0.05
+  orient_trunk_time_constant_s: 0.12
+  location_tolerance_mm: 15.0
 lesion:
   deficit: "Reaching is not oriented: trunk and arm orientation for the reach fail (model prediction from the orienting role of PM [Humphrey 1979], section VI.4; chapter VI cites no ablation of PM alone)."
   literature: []
   prediction: true
+behaviour: {kind: premotor}
 connections:
   - {target: MI, strength: dense, reciprocal: true, citations: [KL67, PK69, K78], section: "VI.4", note: "not directly to the hand area of MI [K78]"}
   - {target: area7, strength: dense, reciprocal: true, citations: [PK69, CP76, K78], section: "VI.3"}

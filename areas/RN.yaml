@@ -17,5 +17,6 @@ lesion:
   deficit: "Chapter VI reports no ablation; it is the extrapyramidal route through which whole-hand grasping survives a pyramidal lesion (sections VI and VI.7.3)."
   literature: []
   prediction: false
+behaviour: {kind: red_nucleus}
 connections:
   - {target: spinal, strength: dense, reciprocal: false, citations: [HR76], section: "VI.7.3", tract: "rubrospinal", note: "extrapyramidal: non-fractionated finger movement through corticorubral projections to distal muscles"}

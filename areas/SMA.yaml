@@ -18,6 +18,7 @@ lesion:
   deficit: "Release of the instinctive grasp reflex: the animal can no longer let go of objects (tactile following) [Travis 1955]; enclosing is no longer held back until the hand is preshaped and placed (section VI.5)."
   literature: [SMA]
   prediction: false
+behaviour: {kind: enclose_inhibitor}
 connections:
   - {target: MI, strength: dense, reciprocal: true, citations: [JP69, PV71, JCH78], section: "VI.2"}
   - {target: area5, strength: dense, reciprocal: true, citations: [JP69, PV71, JCH78], section: "VI.3"}

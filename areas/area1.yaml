@@ -16,6 +16,7 @@ lesion:
   deficit: "Impaired texture discrimination [Randolf and Semmes 1974] (section VI.1)."
   literature: [area1]
   prediction: false
+behaviour: {kind: tactile_si}
 connections:
   - {target: area3b, strength: light, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1"}
   - {target: area3a, strength: dense, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1", note: "equally dense in both directions"}

@@ -16,6 +16,7 @@ lesion:
   deficit: "Impaired shape and form discrimination [Randolf and Semmes 1974] (section VI.1)."
   literature: [area2]
   prediction: false
+behaviour: {kind: multimodal_si}
 connections:
   - {target: area3b, strength: light, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1"}
   - {target: area3a, strength: light, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1"}

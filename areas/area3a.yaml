@@ -16,6 +16,7 @@ lesion:
   deficit: "Impaired performance on all somatosensory discrimination tasks (ablation of area 3) [Randolf and Semmes 1974] (section VI.1)."
   literature: [area3]
   prediction: false
+behaviour: {kind: kinesthetic_si}
 connections:
   - {target: area1, strength: dense, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1", note: "equally dense in both directions"}
   - {target: area2, strength: dense, reciprocal: true, citations: [JP70, JCH78, VP78], section: "VI.1"}

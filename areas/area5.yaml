@@ -17,6 +17,7 @@ lesion:
   deficit: "Tactile avoidance: the hand withdraws from the object on contact [Denny-Brown 1966]; without kinesthetic gating the hand cannot preshape from kinesthetic input and relies on vision [Jeannerod et al 1984] (section VI.3)."
   literature: [area5]
   prediction: false
+behaviour: {kind: vf_gating}
 connections:
   - {target: MI, strength: dense, reciprocal: true, citations: [SK78, JCH78, ZSA78], section: "VI.2"}
   - {target: SMA, strength: dense, reciprocal: true, citations: [JP69, PV71, JCH78], section: "VI.3"}

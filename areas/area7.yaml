@@ -17,6 +17,7 @@ lesion:
   deficit: "No grasp command: the reach and grasp are never initiated (model prediction from the grasp-command role of section VI.3 and figure 40; no ablation study is cited in chapter VI)."
   literature: []
   prediction: true
+behaviour: {kind: parietal_grasp}
 connections:
   - {target: area5, strength: dense, reciprocal: true, citations: [PK69, JP70], section: "VI.3"}
   - {target: FEF, strength: dense, reciprocal: true, citations: [JP69, PK69, PV71], section: "VI.6"}

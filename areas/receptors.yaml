@@ -16,6 +16,7 @@ lesion:
   deficit: "Deafferentation removes kinesthetic and tactile feedback (chapter VI, Merton 1964; not an ablation of chapter VI's areas)."
   literature: []
   prediction: false
+behaviour: {kind: receptors}
 connections:
   - {target: DCN, strength: dense, reciprocal: false, citations: [], section: "VI", tract: "dorsal columns"}
   - {target: spinal, strength: light, reciprocal: false, citations: [], section: "VI.8", tract: "segmental reflex", note: "the spinal cord reflex loop"}

@@ -16,5 +16,6 @@ lesion:
   deficit: "Chapter VI reports no finding."
   literature: []
   prediction: false
+behaviour: {kind: retina}
 connections:
   - {target: visual, strength: dense, reciprocal: false, citations: [], section: "VI.3", tract: "geniculate pathway"}

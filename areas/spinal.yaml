@@ -17,4 +17,5 @@ lesion:
   deficit: "Chapter VI reports no ablation finding for this structure."
   literature: []
   prediction: false
+behaviour: {kind: spinal}
 connections: []

@@ -17,6 +17,7 @@ lesion:
   deficit: "Loss of the visual object features that area 7 needs (model prediction; chapter VI cites no ablation)."
   literature: []
   prediction: true
+behaviour: {kind: visual_features}
 connections:
   - {target: area5, strength: light, reciprocal: false, citations: [], section: "VI.3", note: "input from peristriate cortex with visual information about the object"}
   - {target: area7, strength: dense, reciprocal: false, citations: [], section: "VI.3", note: "strong input from visual areas 17, 18 and 19"}

@@ -1,0 +1,215 @@
+"""The grasp plan: from (r_d, phi_d) to the desired, preshape and enclose VF configurations.
+
+Section V.3 (Preshape) and V.9: once the Approach Vector Selector has chosen the wrist placement
+(r_d, phi_d), "we then performed the inverse kinematic computations ... to find virtual finger
+configurations". In the grasping plane (hand frame: origin at the wrist, x along the palm
+vector, y palmar; :mod:`cortexmodel.hand.kinematics`) the object centre is ``c = -A`` with
+``A = r (cos phi v_h + sin phi a_h)``; the thumb pad goes to ``c + |V|/2 v_h`` and the index
+pad to ``c - |V|/2 v_h``. The hand's rotation in the plane (angle gamma of ``v_h``, the third
+wrist dof that section V.4 gives to the Preshape Schema) is chosen on a grid: among the
+configurations inside both VF workspaces, the one whose pad normals best satisfy
+``O1(VF1_d) = -O2(VF2_d)`` collinear with V (the aligned condition of figure 31).
+
+The preshape configuration VF_p is a relaxation of VF_d (section V.3): the printed rules
+(``theta_VF1^p = theta_VF1^d - delta``, ``l_VF1^p = l_VF1^d - delta``, VF2 within a tolerance
+around VF_d) say in which direction each variable may differ, but not by how much. Applied
+with fixed deltas they can put a pad inside the object at the Move_fast ballpark (the thumb
+moves ~15 mm for 0.1 rad), so the model computes VF_p by the same inverse kinematics as VF_d:
+the nearest configuration that opens the hand around the object with a clearance, preferring
+the printed VF1 rules (:func:`preshape_target`). The resulting deltas (VF_p - VF_d) can be
+compared with the reference's ``preshape_ballpark``. Enclose aims at the pads ``delta_2``
+inside the object's ends (section V.5, "using a small buffer delta_2").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from cortexmodel.errors import CortexmodelError
+from cortexmodel.hand import HandModel, index_forward, index_inverse, thumb_forward, thumb_inverse
+
+_GAMMA_SAMPLES = 1441
+
+
+@dataclass(frozen=True)
+class VFConfig:
+    """A virtual finger configuration (VF1, VF2): lengths in mm, angles in rad (tables 10-13)."""
+
+    vf1_length_mm: float
+    vf1_angle_rad: float
+    vf2_length_mm: float
+    vf2_angle_rad: float
+
+    def as_array(self) -> np.ndarray:
+        return np.array(
+            [self.vf1_length_mm, self.vf1_angle_rad, self.vf2_length_mm, self.vf2_angle_rad]
+        )
+
+    @classmethod
+    def from_array(cls, x) -> VFConfig:
+        return cls(*(float(v) for v in x))
+
+
+def _vf_from_pads(hand: HandModel, p1: np.ndarray, p2: np.ndarray) -> np.ndarray:
+    """(..., 4) VF state for thumb pad ``p1`` and index pad ``p2`` (hand frame, mm)."""
+    l1 = np.hypot(p1[..., 0], p1[..., 1])
+    t1 = np.arctan2(p1[..., 1], p1[..., 0])
+    d = p2 - np.array([hand.palm.palm_vector_mm, 0.0])
+    l2 = np.hypot(d[..., 0], d[..., 1])
+    t2 = np.mod(np.pi - np.arctan2(d[..., 1], d[..., 0]), 2 * np.pi)
+    return np.stack([l1, t1, l2, t2], axis=-1)
+
+
+def vf_valid(hand: HandModel, vf: np.ndarray) -> np.ndarray:
+    """Whether VF states ``(..., 4)`` lie inside both VF workspaces (joint ranges)."""
+    _, _, ok1 = thumb_inverse(hand, vf[..., 1], vf[..., 0])
+    _, _, ok2 = index_inverse(hand, vf[..., 3], vf[..., 2])
+    return ok1 & ok2
+
+
+def aperture_of(hand: HandModel, vf: np.ndarray) -> np.ndarray:
+    """Thumb-index distance (mm) of VF states ``(..., 4)`` in the grasping plane."""
+    l1, t1, l2, t2 = np.moveaxis(np.asarray(vf, dtype=float), -1, 0)
+    p = hand.palm.palm_vector_mm
+    dx = l1 * np.cos(t1) - (p - l2 * np.cos(t2))
+    dy = l1 * np.sin(t1) - l2 * np.sin(t2)
+    return np.hypot(dx, dy)
+
+
+def _angle(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    return np.arccos(np.clip(np.sum(x * y, axis=-1), -1.0, 1.0))
+
+
+@dataclass(frozen=True)
+class GraspSolution:
+    """VF_d for a placement, and where V lies in the hand frame.
+
+    Attributes
+    ----------
+    desired
+        VF_d (pads at the ends of V).
+    gamma_rad
+        Direction of V (centre to thumb end) in the hand frame.
+    alignment_error_rad
+        Worst of angle(O1, -V), angle(O2, V), angle(O1, -O2).
+    centre_mm
+        Object centre in the hand frame (2,).
+    """
+
+    desired: VFConfig
+    gamma_rad: float
+    alignment_error_rad: float
+    centre_mm: tuple[float, float]
+
+    def pads_mm(self, half_length_mm: float) -> tuple[np.ndarray, np.ndarray]:
+        v = np.array([np.cos(self.gamma_rad), np.sin(self.gamma_rad)])
+        c = np.array(self.centre_mm)
+        return c + half_length_mm * v, c - half_length_mm * v
+
+
+@lru_cache(maxsize=64)
+def _solve_cached(hand: HandModel, r_mm: float, phi_rad: float, length_mm: float) -> GraspSolution:
+    g = np.linspace(-np.pi, np.pi, _GAMMA_SAMPLES)
+    v = np.stack([np.cos(g), np.sin(g)], axis=-1)
+    a = np.stack([-np.sin(g), np.cos(g)], axis=-1)
+    c = -r_mm * (np.cos(phi_rad) * v + np.sin(phi_rad) * a)
+    vf = _vf_from_pads(hand, c + length_mm / 2 * v, c - length_mm / 2 * v)
+    cm, mp, ok1 = thumb_inverse(hand, vf[:, 1], vf[:, 0])
+    mpi, pip, ok2 = index_inverse(hand, vf[:, 3], vf[:, 2])
+    n1 = thumb_forward(hand, cm, mp).normal
+    n2 = index_forward(hand, mpi, pip).normal
+    err = np.maximum.reduce([_angle(n1, -v), _angle(n2, v), _angle(n1, -n2)])
+    err = np.where(ok1 & ok2, err, np.inf)
+    k = int(np.argmin(err))
+    if not np.isfinite(err[k]):
+        raise CortexmodelError(
+            f"no VF configuration of the hand grasps a {length_mm:g} mm opposition vector with "
+            f"the wrist at r = {r_mm:g} mm, phi = {phi_rad:g} rad"
+        )
+    return GraspSolution(VFConfig.from_array(vf[k]), float(g[k]), float(err[k]),
+                         (float(c[k, 0]), float(c[k, 1])))
+
+
+def solve_desired_vf(hand: HandModel, r_mm: float, phi_rad: float, length_mm: float
+                     ) -> GraspSolution:
+    """VF_d for wrist placement (r_d, phi_d) and |V| (module docstring; cached)."""
+    return _solve_cached(hand, float(r_mm), float(phi_rad), float(length_mm))
+
+
+def enclose_target(hand: HandModel, sol: GraspSolution, length_mm: float, delta2_mm: float
+                   ) -> VFConfig:
+    """VF target of Enclose: both pads ``delta2_mm`` inside the ends of V (section V.5)."""
+    p1, p2 = sol.pads_mm(max(length_mm / 2 - delta2_mm, 1.0))
+    return VFConfig.from_array(_vf_from_pads(hand, p1, p2))
+
+
+def preshape_target(
+    hand: HandModel,
+    sol: GraspSolution,
+    *,
+    length_mm: float,
+    clearance_mm: float,
+    margin_mm: float = 2.0,
+    steps: int = 15,
+) -> VFConfig:
+    """VF_p: the VF configuration nearest VF_d that opens the hand around the object.
+
+    Candidates lie on a grid around VF_d (lengths +-30 mm, angles +-0.6 rad, ``steps`` values
+    each). A candidate must lie inside both VF workspaces, give an aperture of at least
+    ``|V| + clearance`` ("a posture larger than the object", Jeannerod 1981, section IV.5) and
+    put each pad at least ``margin_mm`` beyond its end of V (seen from the wrist at (r_d,
+    phi_d), the hand turned as for VF_d), so that Enclose closes the pads along V. Among those,
+    the ones that also follow the ballpark rules of section V.3 for VF1 (length and angle
+    below VF_d; reference ``preshape_ballpark``) are preferred; the nearest one is taken
+    (lengths in units of 50 mm, angles of 0.5 rad). If none qualifies the clearance is reduced
+    in 10 % steps; VF_d is the last resort.
+    """
+    d = sol.desired.as_array()
+    axes = [np.linspace(-30.0, 30.0, steps), np.linspace(-0.6, 0.6, steps)] * 2
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 4)
+    cand = d + grid
+    ok = vf_valid(hand, cand)
+    cand, grid = cand[ok], grid[ok]
+    g = sol.gamma_rad
+    v = np.array([np.cos(g), np.sin(g)])
+    c = np.array(sol.centre_mm)
+    l1, t1, l2, t2 = cand.T
+    p = hand.palm.palm_vector_mm
+    s1 = (np.stack([l1 * np.cos(t1), l1 * np.sin(t1)], -1) - c) @ v
+    s2 = (np.stack([p - l2 * np.cos(t2), l2 * np.sin(t2)], -1) - c) @ v
+    clear = (s1 >= length_mm / 2 + margin_mm) & (s2 <= -length_mm / 2 - margin_mm)
+    ballpark = (grid[:, 0] <= 0) & (grid[:, 1] <= 0)
+    dist = np.sum((grid / np.array([50.0, 0.5, 50.0, 0.5])) ** 2, axis=1)
+    ap = aperture_of(hand, cand)
+    for fraction in np.linspace(1.0, 0.0, 11):
+        wide = clear & (ap >= length_mm + fraction * clearance_mm)
+        for mask in (wide & ballpark, wide):
+            if np.any(mask):
+                return VFConfig.from_array(cand[np.argmin(np.where(mask, dist, np.inf))])
+    return sol.desired
+
+
+def touching_vf(hand: HandModel, relaxed: VFConfig, n: int = 61) -> VFConfig:
+    """Start posture "pads touching" (section IV.1): the thumb pad on the index pad.
+
+    On an ``n x n`` grid of the VF2 box (hand file ``pad_space.vf2``), VF1 is the vector from
+    the wrist to the index pad; among the postures inside both workspaces, the one whose VF2 is
+    nearest to the relaxed VF2 (angle in rad, length in units of 50 mm) is taken. Also used as
+    the closed posture of the whole-hand synergy.
+    """
+    box = hand.pad_space.vf2
+    ang, ln = np.meshgrid(np.linspace(box.angle_rad.low, box.angle_rad.high, n),
+                          np.linspace(box.length_mm.low, box.length_mm.high, n), indexing="ij")
+    p = hand.palm.palm_vector_mm
+    tip = np.stack([p - ln.ravel() * np.cos(ang.ravel()), ln.ravel() * np.sin(ang.ravel())], -1)
+    vf = np.stack([np.hypot(tip[:, 0], tip[:, 1]), np.arctan2(tip[:, 1], tip[:, 0]),
+                   ln.ravel(), ang.ravel()], axis=-1)
+    ok = vf_valid(hand, vf)
+    if not np.any(ok):
+        raise CortexmodelError("the hand has no posture with the thumb pad on the index pad")
+    x = relaxed.as_array()
+    dist = (vf[:, 3] - x[3]) ** 2 + ((vf[:, 2] - x[2]) / 50.0) ** 2
+    return VFConfig.from_array(vf[np.argmin(np.where(ok, dist, np.inf))])
