@@ -152,7 +152,9 @@ def preshape_target(
     *,
     length_mm: float,
     clearance_mm: float,
-    margin_mm: float = 2.0,
+    approach_centres_mm: np.ndarray | None = None,
+    radius_mm: float = 6.0,
+    margin_mm: float = 5.0,
     steps: int = 15,
 ) -> VFConfig:
     """VF_p: the VF configuration nearest VF_d that opens the hand around the object.
@@ -160,10 +162,13 @@ def preshape_target(
     Candidates lie on a grid around VF_d (lengths +-30 mm, angles +-0.6 rad, ``steps`` values
     each). A candidate must lie inside both VF workspaces, give an aperture of at least
     ``|V| + clearance`` ("a posture larger than the object", Jeannerod 1981, section IV.5) and
-    put each pad at least ``margin_mm`` beyond its end of V (seen from the wrist at (r_d,
-    phi_d), the hand turned as for VF_d), so that Enclose closes the pads along V. Among those,
-    the ones that also follow the ballpark rules of section V.3 for VF1 (length and angle
-    below VF_d; reference ``preshape_ballpark``) are preferred; the nearest one is taken
+    put each pad at least ``margin_mm`` beyond its end of V, seen from the wrist at (r_d,
+    phi_d), so that Enclose closes the pads along V. Preferred are candidates that also keep
+    both pads clear of the dowel (beyond its end, or ``radius_mm + margin_mm`` off its axis in
+    the grasping plane) seen from every object centre in ``approach_centres_mm`` ((k, 2), hand
+    frame: the object seen from points of the final approach, the hand turned as for VF_d).
+    Among those, the ones that also follow the ballpark rules of section V.3 for VF1 (length
+    and angle below VF_d; reference ``preshape_ballpark``) are preferred; the nearest one is taken
     (lengths in units of 50 mm, angles of 0.5 rad). If none qualifies the clearance is reduced
     in 10 % steps; VF_d is the last resort.
     """
@@ -175,20 +180,28 @@ def preshape_target(
     cand, grid = cand[ok], grid[ok]
     g = sol.gamma_rad
     v = np.array([np.cos(g), np.sin(g)])
-    c = np.array(sol.centre_mm)
+    a = np.array([-np.sin(g), np.cos(g)])
     l1, t1, l2, t2 = cand.T
     p = hand.palm.palm_vector_mm
-    s1 = (np.stack([l1 * np.cos(t1), l1 * np.sin(t1)], -1) - c) @ v
-    s2 = (np.stack([p - l2 * np.cos(t2), l2 * np.sin(t2)], -1) - c) @ v
-    clear = (s1 >= length_mm / 2 + margin_mm) & (s2 <= -length_mm / 2 - margin_mm)
+    thumb = np.stack([l1 * np.cos(t1), l1 * np.sin(t1)], -1)
+    index = np.stack([p - l2 * np.cos(t2), l2 * np.sin(t2)], -1)
+    c = np.array(sol.centre_mm)
+    half = length_mm / 2 + margin_mm
+    clear = ((thumb - c) @ v >= half) & ((index - c) @ v <= -half)
+    approach = np.ones(len(cand), dtype=bool)
+    off = radius_mm + margin_mm
+    for c in np.zeros((0, 2)) if approach_centres_mm is None else approach_centres_mm:
+        approach &= (((thumb - c) @ v >= half) | (np.abs((thumb - c) @ a) >= off)) & (
+            ((index - c) @ v <= -half) | (np.abs((index - c) @ a) >= off))
     ballpark = (grid[:, 0] <= 0) & (grid[:, 1] <= 0)
     dist = np.sum((grid / np.array([50.0, 0.5, 50.0, 0.5])) ** 2, axis=1)
     ap = aperture_of(hand, cand)
-    for fraction in np.linspace(1.0, 0.0, 11):
-        wide = clear & (ap >= length_mm + fraction * clearance_mm)
-        for mask in (wide & ballpark, wide):
-            if np.any(mask):
-                return VFConfig.from_array(cand[np.argmin(np.where(mask, dist, np.inf))])
+    for path_ok in (approach, True):
+        for fraction in np.linspace(1.0, 0.0, 11):
+            wide = clear & path_ok & (ap >= length_mm + fraction * clearance_mm)
+            for mask in (wide & ballpark, wide):
+                if np.any(mask):
+                    return VFConfig.from_array(cand[np.argmin(np.where(mask, dist, np.inf))])
     return sol.desired
 
 

@@ -75,7 +75,7 @@ class TrialParams(Description):
     preshape_duration_s: float = pydantic.Field(0.65, gt=0)
     move_slow_duration_s: float = pydantic.Field(0.30, gt=0)
     enclose_duration_s: float = pydantic.Field(0.25, gt=0)
-    orient_wrist_duration_s: float = pydantic.Field(0.45, gt=0)
+    orient_wrist_duration_s: float = pydantic.Field(0.60, gt=0)
     lift_height_mm: float = pydantic.Field(30.0, ge=0)
     lift_duration_s: float = pydantic.Field(0.45, gt=0)
     release_duration_s: float = pydantic.Field(0.2, gt=0)

@@ -159,8 +159,13 @@ def _build_plan(key: str, params: TrialParams) -> TrialPlan:
                                       sel.phi_rad + params.delta1_phi_rad)
     slow, _ = bd.wrist_from_placement(frame, sel.r_mm - params.delta2_r_mm,
                                       sel.phi_rad - params.delta2_phi_rad)
+    # the object seen from the last 30 % of the straight Move_fast path, hand axes final
+    path = fast + np.linspace(0.0, 0.3, 13)[:, None] * (start.wrist_mm - fast)
+    seen = (scene.dowel_centre_mm - path) @ axes_d
     preshape = preshape_target(hand, grasp, length_mm=length,
-                               clearance_mm=params.preshape_clearance_mm)
+                               clearance_mm=params.preshape_clearance_mm,
+                               approach_centres_mm=seen[:, :2],
+                               radius_mm=scene.dowel_diameter_mm / 2)
     return TrialPlan(
         condition=cond, scene=scene, body=body, hand=hand, selection=sel, grasp=grasp,
         frame=frame, desired_vf=d, preshape_vf=preshape,

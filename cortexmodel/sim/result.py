@@ -90,9 +90,10 @@ class TrialResult:
         }
 
     def write(self, out_dir: str | os.PathLike, stem: str | None = None) -> dict[str, Path]:
-        """Write ``<stem>_markers.csv`` (the analysis package's canonical trial CSV, readable by
-        ``cortexmodel analyze``), ``<stem>_series.csv`` (every time series) and
-        ``<stem>.json``, atomically. ``stem`` defaults to ``<condition>_seed<seed>``."""
+        """Write ``<stem>_markers.csv`` (the analysis package's canonical trial CSV, so that
+        ``cortexmodel analyze DIR`` reads the folder), ``series/<stem>.csv`` (every time
+        series; in a subfolder, which ``analyze`` does not read) and ``<stem>.json``,
+        atomically. ``stem`` defaults to ``<condition>_seed<seed>``."""
         from cortexmodel.analysis import write_trial_csv
 
         out = Path(out_dir)
@@ -109,7 +110,8 @@ class TrialResult:
                 for row in table:
                     fh.write(",".join("" if math.isnan(v) else f"{v:.6g}" for v in row) + "\n")
 
-        paths["series_csv"] = atomic_write(out / f"{stem}_series.csv", write)
+        (out / "series").mkdir(exist_ok=True)
+        paths["series_csv"] = atomic_write(out / "series" / f"{stem}.csv", write)
         paths["json"] = write_json_atomic(out / f"{stem}.json", self.to_json())
         return paths
 

@@ -31,7 +31,7 @@ from cortexmodel.body import (
     forward_markers,
     placement_of_wrist,
 )
-from cortexmodel.body.ik import limit_excess, solve_arm
+from cortexmodel.body.ik import discomfort, limit_excess, solve_arm
 from cortexmodel.body.rotations import rotation_exp, rotation_log
 from cortexmodel.circuit import load_circuit
 from cortexmodel.modules import build_network
@@ -158,7 +158,7 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     slow = enc = lift = release = None
     lift_base = None
     held_s = 0.0
-    attached = False
+    attached = stopped = False
     world = World(selector_converged_tau=float(plan.selection.converged_tau))
     events: dict[str, float | None] = dict.fromkeys(EVENT_NAMES)
     enclose_error = premature = collision = False
@@ -220,8 +220,9 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
             act["move_fast"] = arm * (not fast.done)
             if fast.started and events["reach_onset"] is None:
                 events["reach_onset"] = t
-        elif events["contact"] is None:
-            wrist = wrist + slow.advance(arm, dt)
+        elif not stopped:
+            stopped = c1 or c2  # the first contact stops the transport (section V.5)
+            wrist = wrist + (0.0 if stopped else slow.advance(arm, dt))
             act["move_slow"] = arm * (not slow.done)
         elif lift is None and held_s >= params.hold_before_lift_s:
             lift = MinJerkProgram([0.0], [1.0], params.lift_duration_s)
@@ -289,17 +290,34 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         fractionation=fractionation, release=release, attached_end=attached))
 
 
+def _arm_path(plan: TrialPlan, wrist, axes, s):
+    """Joint angles along the wrist path: the elbow's swivel goes from its start to its final
+    value along the transport's progress ``s``, plus a bump ``b sin(pi s)`` (b on a grid)
+    when needed to stay inside the joint limits; the least-discomfort path within the limits
+    is kept (else the least-violating one). Returns ``(q (n, 7), max limit excess rad)``."""
+    arm = plan.body.arm
+    dpsi = (plan.final_swivel_rad - plan.start_swivel_rad + np.pi) % (2 * np.pi) - np.pi
+    plain = plan.start_swivel_rad + s * dpsi
+    best = None
+    for b in np.concatenate([[0.0], np.linspace(-1.5, 1.5, 31)]):
+        q = solve_arm(arm, wrist, axes, plain + b * np.sin(np.pi * s))
+        excess = float(np.max(limit_excess(arm, q)))
+        key = (round(excess, 9), float(np.sum(discomfort(arm, q))))
+        if best is None or key < best[0]:
+            best = (key, q, excess)
+        if b == 0.0 and excess <= 1e-9:
+            break
+    return best[1], best[2]
+
+
 def _finish(plan: TrialPlan, circuit, seed, params, r) -> TrialResult:
     from cortexmodel.body.hand import aperture_mm
 
     n, dt = r["n"], r["dt"]
     time_s = np.arange(n) * dt
-    arm = plan.body.arm
     w0, wf = plan.start_wrist_mm, plan.final_wrist_mm
     s = np.clip((r["wrist"] - w0) @ (wf - w0) / float(np.dot(wf - w0, wf - w0)), 0.0, 1.0)
-    dpsi = (plan.final_swivel_rad - plan.start_swivel_rad + np.pi) % (2 * np.pi) - np.pi
-    q = solve_arm(arm, r["wrist"], r["axes"], plan.start_swivel_rad + s * dpsi)
-    excess = float(np.max(limit_excess(arm, q)))
+    q, excess = _arm_path(plan, r["wrist"], r["axes"], s)
     vf_state = VirtualFingerState.from_array(r["vf"])
     markers = forward_markers(plan.body, ArmAngles.from_array(q), vf_state, r["obj"])
     ap = aperture_mm(markers)

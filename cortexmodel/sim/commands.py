@@ -1,0 +1,107 @@
+"""``cortexmodel trial``: run one simulated reach-to-grasp trial (chapters V and VI)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def register(subparsers) -> None:
+    """Add the ``trial`` command."""
+    parser = subparsers.add_parser(
+        "trial",
+        help="simulate one reach-to-grasp trial: the areas drive the schemas (chapters V-VI)",
+        description=(
+            "Simulate one Waterloo trial (chapter IV section 1): the cortical areas of chapter "
+            "VI drive the schemas of chapter V, and the arm and hand reach for, grasp and lift "
+            "the dowel. Writes DIR/<condition>_seed<N>_markers.csv (six markers, 200 Hz, the "
+            "layout `cortexmodel analyze` reads), DIR/series/<condition>_seed<N>.csv (all time "
+            "series), .json (events, outcome, summary) and .png (aperture, wrist speed, "
+            "schemas, gating)."
+        ),
+    )
+    parser.add_argument("--object-mm", type=float, default=40.0,
+                        help="dowel length in mm (40 or 80; default 40)")
+    parser.add_argument("--orientation-deg", type=float, default=45.0,
+                        help="dowel angle to the sagittal plane in deg (45 or 90; default 45)")
+    parser.add_argument("--start", default="midline", choices=["midline", "shoulder"],
+                        help="hand start position (default midline)")
+    parser.add_argument("--end", default="shoulder", choices=["midline", "shoulder"],
+                        help="object position (default shoulder)")
+    parser.add_argument("--posture", default="relaxed", choices=["relaxed", "touching"],
+                        help="start posture (default relaxed)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the trial's variability")
+    parser.add_argument("--lesion", action="append", default=[], metavar="AREA[:SEVERITY]",
+                        help="lesion an area (severity 0-1, default 1); repeatable")
+    parser.add_argument("--params", metavar="FILE",
+                        help="trial parameters YAML (default configs/trial/default.yaml)")
+    parser.add_argument("--out", default="results/trial", metavar="DIR",
+                        help="output folder (default results/trial)")
+    parser.add_argument("--no-figure", action="store_true", help="skip the figure")
+    parser.add_argument("--json", action="store_true",
+                        help="print the trial's JSON (events, outcome, summary) to stdout")
+    parser.set_defaults(func=run_trial_command)
+
+
+def condition_key(object_mm: float, orientation_deg: float, start: str, end: str,
+                  posture: str) -> str:
+    """The condition key (``R-4-45-MS``) of the command's options; checks the values."""
+    from cortexmodel.errors import ValidationError
+    from cortexmodel.paths import load_reference
+
+    paradigm = load_reference()["paradigm"]
+    if object_mm not in paradigm["dowel_lengths_mm"]:
+        raise ValidationError(f"--object-mm {object_mm:g} is not a Waterloo dowel length",
+                              field="object_mm", allowed=paradigm["dowel_lengths_mm"])
+    if orientation_deg not in paradigm["orientations_deg"]:
+        raise ValidationError(f"--orientation-deg {orientation_deg:g} is not a Waterloo angle",
+                              field="orientation_deg", allowed=paradigm["orientations_deg"])
+    return (f"{posture[0].upper()}-{round(object_mm / 10)}-{round(orientation_deg)}-"
+            f"{start[0].upper()}{end[0].upper()}")
+
+
+def _lesioned(specs: list[str]):
+    from cortexmodel.circuit import lesion
+    from cortexmodel.errors import ValidationError
+    from cortexmodel.sim.trial import default_circuit
+
+    circuit = default_circuit()
+    for spec in specs:
+        area, _, sev = spec.partition(":")
+        try:
+            severity = float(sev) if sev else 1.0
+        except ValueError:
+            raise ValidationError(f"bad lesion severity {sev!r} in {spec!r}",
+                                  field="lesion") from None
+        circuit = lesion(circuit, area, severity)
+    return circuit
+
+
+def run_trial_command(args: argparse.Namespace) -> int:
+    """Run the trial and write its files; exit 0 (the outcome is in the JSON)."""
+    from pathlib import Path
+
+    from cortexmodel.sim.params import load_trial_params
+    from cortexmodel.sim.trial import default_params, run_trial
+
+    key = condition_key(args.object_mm, args.orientation_deg, args.start, args.end,
+                        args.posture)
+    params = load_trial_params(args.params) if args.params else default_params()
+    circuit = _lesioned(args.lesion)
+    print(f"trial: {key} seed {args.seed} ({circuit!r})", file=sys.stderr, flush=True)
+    result = run_trial(key, circuit=circuit, seed=args.seed, params=params)
+    files = result.write(args.out)
+    if not args.no_figure:
+        from cortexmodel.sim.figures import plot_trial
+
+        files["figure"] = plot_trial(result, Path(args.out) / f"{key}_seed{args.seed}.png")
+    for name, path in files.items():
+        print(f"trial: wrote {name}: {path}", file=sys.stderr)
+    order = " < ".join(name for name, _ in result.events_in_order())
+    print(f"trial: events {order}; success {result.outcome['success']}", file=sys.stderr)
+    if args.json:
+        doc = result.to_json()
+        doc["files"] = {k: str(v) for k, v in files.items()}
+        print(json.dumps(doc, indent=2))
+    return 0
