@@ -215,11 +215,12 @@ class KinestheticSI(AreaModule):
 @register("tactile_si")
 class TactileSI(AreaModule):
     """Areas 3b and 1: tactile VF state (the fraction of pads in contact), from the thalamic
-    relay or from area 3b, whichever is larger."""
+    relay or the mean of the other SI areas' tactile state, whichever is larger (a mean, so
+    that the reciprocal SI connections do not amplify one pad's contact into two)."""
 
     def targets(self, inputs, world):
         relay = clip01(inputs.signal("thalamocortical_relay"))
-        tactile = clip01(max(relay * world.contact_level, inputs.signal("vf_state_tactile")))
+        tactile = clip01(max(relay * world.contact_level, inputs.mean_signal("vf_state_tactile")))
         return {"vf_state_tactile": tactile}
 
 
@@ -229,7 +230,8 @@ class MultimodalSI(AreaModule):
 
     def targets(self, inputs, world):
         relay = clip01(inputs.signal("thalamocortical_relay"))
-        kin = clip01(inputs.signal("vf_state_kinesthetic") + relay * world.kinesthetic_level)
-        tac = clip01(max(inputs.signal("vf_state_tactile"), relay * world.contact_level))
+        kin = clip01(max(inputs.mean_signal("vf_state_kinesthetic"),
+                         relay * world.kinesthetic_level))
+        tac = clip01(max(inputs.mean_signal("vf_state_tactile"), relay * world.contact_level))
         return {"vf_state_kinesthetic": kin, "vf_state_tactile": tac,
                 "vf_state_multimodal": max(kin, tac)}

@@ -75,8 +75,11 @@ class Spinal(AreaModule):
     = the red nucleus's command; ``arm_drive`` = PM's arm command plus MI's direction signal.
     The corticospinal route, once it has recruited the finger motoneurons (largest value so
     far, ``corticospinal_peak``), overrides the rubrospinal synergy:
-    ``whole_hand_synergy = max(0, rubrospinal - corticospinal_peak)`` (Lawrence and Kuypers
-    1968: whole-hand grasping survives pyramidal lesions, fractionated movement does not).
+    ``whole_hand_synergy = clip(2 (rubrospinal - corticospinal_peak) - 1)``: it shows only
+    when the rubrospinal drive exceeds the corticospinal by more than one half, so the brief
+    lead of the rubrospinal copy at movement onset does not move an intact hand (Lawrence and
+    Kuypers 1968: whole-hand grasping survives pyramidal lesions, fractionated movement does
+    not).
     """
 
     def __init__(self, spec, dt_s):
@@ -94,7 +97,8 @@ class Spinal(AreaModule):
             self.parts[name] += self._a * (value - self.parts[name])
         peak = max(self.parts["corticospinal_peak"], self.parts["finger_corticospinal"])
         self.parts["corticospinal_peak"] = peak
-        self.parts["whole_hand_synergy"] = max(0.0, self.parts["finger_rubrospinal"] - peak)
+        self.parts["whole_hand_synergy"] = clip01(
+            2.0 * (self.parts["finger_rubrospinal"] - peak) - 1.0)
         return {"muscle_command": max(cs, rs, arm)}
 
     def internals(self):

@@ -1,0 +1,150 @@
+"""One simulated trial: events, the aperture and transport profiles, gating, seeds, lesions."""
+
+import itertools
+import json
+
+import numpy as np
+import pytest
+
+from cortexmodel.circuit import lesion, load_circuit
+from cortexmodel.cli import main
+from cortexmodel.paths import load_reference
+from cortexmodel.sim import EVENT_NAMES, OUTCOME_KEYS, SUMMARY_KEYS, all_conditions, run_trial
+
+
+@pytest.fixture(scope="module")
+def intact():
+    return run_trial("R-4-45-MS", seed=0)
+
+
+def _at(result, t_s):
+    return round(t_s * result.sampling_hz)
+
+
+def test_intact_trial_is_a_pad_grasp_with_the_events_in_order(intact):
+    assert intact.outcome["success"] and intact.outcome["opposition"] == "pad"
+    assert not intact.outcome["premature_contact"] and not intact.outcome["collision"]
+    assert intact.outcome["released"]
+    assert [name for name, _ in intact.events_in_order()] == list(EVENT_NAMES)
+    times = [intact.events[name] for name in EVENT_NAMES]
+    assert all(a < b for a, b in itertools.pairwise(times))
+
+
+def test_markers_are_the_six_of_the_experiment_at_200_hz(intact):
+    paradigm = load_reference()["paradigm"]
+    n = round(paradigm["trial_duration_s"] * paradigm["sampling_hz"]) + 1
+    assert intact.sampling_hz == paradigm["sampling_hz"]
+    assert sorted(intact.markers) == sorted(paradigm["markers"])
+    for xyz in intact.markers.values():
+        assert xyz.shape == (n, 3) and np.isfinite(xyz).all()
+    # the object marker is the dowel's centre, at its height above the table until the lift
+    obj = intact.markers["object"]
+    assert obj[0, 2] == pytest.approx(paradigm["dowel_height_above_table_mm"])
+    assert obj[:, 2].max() > obj[0, 2] + 10.0
+
+
+def test_aperture_rises_to_a_peak_in_the_deceleration_and_closes_before_contact(intact):
+    ap, speed = intact.series["aperture_mm"], intact.series["wrist_speed_mm_s"]
+    ev = intact.events
+    onset, peak, contact = (_at(intact, ev[k]) for k in ("reach_onset", "peak_aperture",
+                                                         "contact"))
+    # rises to a peak: above the aperture's minimum on the way, and larger than the object
+    assert ap[peak] > ap[onset:peak].min() + 10.0
+    assert ap[peak] > 40.0 + 20.0
+    # closes before contact
+    assert ap[contact] < ap[peak] - 20.0
+    assert np.all(np.diff(ap[peak:contact]) <= 1e-6)
+    # the peak falls in the transport's deceleration: after peak speed, speed falling
+    k_vmax = onset + int(np.argmax(speed[onset:contact]))
+    assert k_vmax < peak
+    assert speed[peak] < 0.5 * speed[k_vmax]
+    s = intact.summary
+    assert set(SUMMARY_KEYS) <= set(s)
+    assert s["movement_time_s"] == pytest.approx(ev["contact"] - ev["reach_onset"])
+    assert s["peak_speed_time_pct"] < s["peak_aperture_time_pct"] < 100.0
+
+
+def test_enclose_never_starts_while_sma_inhibits(intact):
+    inhibition = intact.series["enclose_inhibition"]
+    enclose = intact.series["schema_enclose"]
+    assert np.all(enclose[inhibition > 0.5] == 0.0)
+    k = _at(intact, intact.events["enclose_onset"])
+    onset = _at(intact, intact.events["reach_onset"])
+    assert inhibition[k] < 0.5
+    assert inhibition[onset:k - 10].min() > 0.5  # held through the transport
+    # inhibition is released only once the wrist is near its goal and the fingers preshaped
+    r = intact.series["wrist_r_mm"]
+    assert r[k] < r[onset] / 2
+
+
+def test_gate_switches_from_kinesthetic_to_cutaneous_at_contact(intact):
+    kin, tac = intact.series["gate_kinesthetic"], intact.series["gate_tactile"]
+    k = _at(intact, intact.events["contact"])
+    assert kin[k - 1] > 0.9 and tac[k - 1] < 0.05
+    switched = np.flatnonzero(tac > 0.5)
+    assert len(switched) and 0 <= (switched[0] - k) / intact.sampling_hz <= 0.1
+    assert np.all(kin[switched[0]:switched[0] + 40] < 0.5)
+    # the gate is a continuous signal: it passes through intermediate values
+    assert np.any((tac > 0.1) & (tac < 0.9))
+
+
+def test_same_seed_same_trial_other_seed_other_successful_trial(intact):
+    again = run_trial("R-4-45-MS", seed=0)
+    for name, xyz in intact.markers.items():
+        np.testing.assert_array_equal(xyz, again.markers[name])
+    assert again.events == intact.events
+    other = run_trial("R-4-45-MS", seed=7)
+    assert other.outcome["success"]
+    assert max(np.abs(other.markers[m] - intact.markers[m]).max() for m in intact.markers) > 0.5
+
+
+def test_a_trial_does_not_change_the_circuit():
+    circuit = load_circuit()
+    before = ([a.model_dump() for a in circuit.areas], circuit.lesions)
+    run_trial("R-4-90-SS", circuit=circuit, seed=1)
+    assert ([a.model_dump() for a in circuit.areas], circuit.lesions) == before
+
+
+def test_lesioned_trials_run_and_change_behaviour_through_the_dynamics(intact):
+    circuit = load_circuit()
+    no_sma = run_trial("R-4-45-MS", circuit=lesion(circuit, "SMA"), seed=0)
+    assert no_sma.lesions == (("SMA", 1.0),)
+    assert set(no_sma.outcome) >= set(OUTCOME_KEYS)
+    # without SMA's inhibition Enclose starts before the wrist is placed
+    assert no_sma.events["enclose_onset"] < intact.events["enclose_onset"] - 0.1
+    no_mi = run_trial("R-4-45-MS", circuit=lesion(circuit, "MI"), seed=0)
+    # the corticospinal finger command is gone; the rubrospinal synergy moves the hand
+    assert no_mi.series["internal_spinal_finger_corticospinal"].max() == 0.0
+    assert no_mi.series["internal_spinal_whole_hand_synergy"].max() > 0.5
+    assert not no_mi.outcome["success"]
+
+
+def test_trial_command_writes_csv_json_and_figure(tmp_path, capsys):
+    assert main(["trial", "--json", "--out", str(tmp_path), "--seed", "3"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert set(doc["outcome"]) >= set(OUTCOME_KEYS)
+    assert list(doc["events"]) == list(EVENT_NAMES)
+    assert set(doc["summary"]) >= set(SUMMARY_KEYS)
+    from cortexmodel.analysis import read_trial
+
+    rec = read_trial(tmp_path / "R-4-45-MS_seed3_markers.csv")
+    assert rec.sampling_hz == 200.0 and rec.condition in (None, "R-4-45-MS")
+    assert (tmp_path / "series" / "R-4-45-MS_seed3.csv").read_text().startswith("time_s,")
+    assert (tmp_path / "R-4-45-MS_seed3.png").stat().st_size > 10_000
+    assert json.loads((tmp_path / "R-4-45-MS_seed3.json").read_text())["seed"] == 3
+
+
+def test_trial_command_rejects_non_waterloo_values(capsys):
+    assert main(["trial", "--object-mm", "50", "--out", "unused"]) == 2
+    assert "allowed" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_all_32_conditions_succeed():
+    conditions = all_conditions()
+    assert len(conditions) == load_reference()["paradigm"]["conditions"]
+    for condition in conditions:
+        result = run_trial(condition, seed=11)
+        assert result.outcome["success"], (condition.key, result.outcome)
+        assert [n for n, _ in result.events_in_order()] == list(EVENT_NAMES), condition.key
+        assert result.summary["joint_limit_excess_rad"] < 0.05, condition.key
