@@ -5,7 +5,7 @@ move_fast_duration_s: 0.70
 preshape_duration_s: 0.65
 move_slow_duration_s: 0.30
 enclose_duration_s: 0.25
-orient_wrist_duration_s: 0.45
+orient_wrist_duration_s: 0.60
 lift_height_mm: 30.0
 lift_duration_s: 0.45
 release_duration_s: 0.2
