@@ -52,10 +52,34 @@ def plan_trials(config: ExperimentConfig, seed: int | None = None) -> list[Trial
     return tasks
 
 
-def default_trial_function() -> TrialFunction:
-    """The model's trial simulation (:mod:`cortexmodel.sim`)."""
-    from cortexmodel.sim import simulate_markers
+def simulate_markers(
+    condition: str, seed: int, parameters: Mapping[str, float]
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """One trial of the model (:func:`cortexmodel.sim.run_trial`) on the intact circuit.
 
+    ``parameters`` override fields of the default :class:`~cortexmodel.sim.TrialParams`; the
+    overrides are validated like a trial parameter file.
+    """
+    from cortexmodel.sim import run_trial
+
+    result = run_trial(condition, seed=seed, params=trial_params(parameters))
+    return result.time_s, result.markers
+
+
+def trial_params(parameters: Mapping[str, float]):
+    """The default trial parameters with ``parameters`` overriding some of their fields."""
+    from cortexmodel.config import validate_model
+    from cortexmodel.sim import TrialParams, default_params
+
+    base = default_params()
+    if not parameters:
+        return base
+    return validate_model(TrialParams, {**base.model_dump(), **dict(parameters)},
+                          obj="trial_parameters")
+
+
+def default_trial_function() -> TrialFunction:
+    """The model's trial simulation, :func:`simulate_markers`."""
     return simulate_markers
 
 
