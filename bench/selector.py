@@ -1,12 +1,24 @@
 """Benchmark of the Approach Vector Selector: numpy reference vs the Brian2 network.
 
-Cases (issue 3/6): (a) one 20 x 20 run to convergence, (b) a batch of 1000 runs, (c) one
-200 x 200 field. For each, the numpy reference time, the Brian2 cold time (first run of that
-network structure, code generation and compilation included) and warm time (rerun with new
-inputs, no compilation), and their ratio. By default the Brian2 cache is a fresh temporary
-directory, so "cold" really compiles; ``--cache project`` uses ``.brian_cache``.
+Cases (issue 3/6): (a) one 20 x 20 run to convergence, (b) a batch of 1000 20 x 20 runs,
+(c) one 200 x 200 field run to convergence. For each, the numpy reference time, the Brian2
+cold time (first run of that network structure, code generation and compilation included)
+and warm time (rerun with new inputs, no compilation), and their ratio. With ``--repeat N``
+the numpy and warm Brian2 figures are the best of N runs (the cold one is, by nature, one
+run). By default the Brian2 cache is a fresh temporary directory, so "cold" really compiles;
+``--cache project`` uses ``.brian_cache``. ``--threads N`` sets the OpenMP threads of
+``cpp_standalone`` (default: :func:`cortexmodel.selector.network.default_threads`).
+
+Inputs (synthetic, ``cortexmodel.selector.synthetic.bumps``; I_F = round(0.8 I_T)):
+
+* (a) two bumps on 20 x 20, heights 25 and 18 at cells (13, 7) and (5, 14), width 2 cells;
+* (b) 1000 random pairs of bumps (heights 15-25 and 8-14, width 2 cells, seed 0);
+* (c) one dominant bump on 200 x 200, height 25 at cell (130, 70), width 3 cells, and a
+  weaker one, height 15 at (50, 140): a well-defined single winner, so (c) runs to
+  convergence like (a) and (b).
 
     python bench/selector.py [--json] [--target cpp_standalone] [--cache fresh|project]
+                             [--repeat N] [--threads N]
 """
 
 from __future__ import annotations
@@ -37,11 +49,21 @@ def inputs_for(case, rng):
             I_T = bumps((20, 20), [c1, c2], [rng.uniform(15, 25), rng.uniform(8, 14)], 2.0)
             out.append((I_T, np.round(0.8 * I_T)))
         return out, 20
-    n = 20 if case == "single" else 200
-    scale = n / 20
-    I_T = bumps((n, n), [(13 * scale, 7 * scale), (5 * scale, 14 * scale)], [25.0, 18.0],
-                2.0 * scale)
-    return [(I_T, np.round(0.8 * I_T))], n
+    if case == "single":
+        I_T = bumps((20, 20), [(13, 7), (5, 14)], [25.0, 18.0], 2.0)
+        return [(I_T, np.round(0.8 * I_T))], 20
+    I_T = bumps((200, 200), [(130, 70), (50, 140)], [25.0, 15.0], 3.0)
+    return [(I_T, np.round(0.8 * I_T))], 200
+
+
+def best_of(repeat, fn, *args, **kwargs):
+    """Smallest wall time of ``repeat`` calls of ``fn(*args, **kwargs)``, and its result."""
+    best, result = float("inf"), None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        result = fn(*args, **kwargs)
+        best = min(best, time.perf_counter() - t)
+    return best, result
 
 
 def main(argv=None) -> int:
@@ -49,12 +71,17 @@ def main(argv=None) -> int:
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--target", default="cpp_standalone")
     parser.add_argument("--cache", choices=("fresh", "project"), default="fresh")
+    parser.add_argument("--repeat", type=int, default=1, help="best of N (numpy and warm)")
+    parser.add_argument("--threads", type=int, default=None, help="OpenMP threads")
     args = parser.parse_args(argv)
+    if args.threads is not None:
+        os.environ["CORTEXMODEL_BRIAN_THREADS"] = str(args.threads)
     if args.cache == "fresh":
         os.environ["CORTEXMODEL_BRIAN_CACHE"] = tempfile.mkdtemp(prefix="avs_bench_")
     warnings.simplefilter("ignore")
     t_import = time.perf_counter()
     from cortexmodel.selector import load_selector_params, select_batch
+    from cortexmodel.selector.network import default_threads
     from cortexmodel.selector.synthetic import reference_axes
 
     params = load_selector_params()
@@ -64,20 +91,20 @@ def main(argv=None) -> int:
     for case in ("single", "batch1000", "big"):
         inputs, n = inputs_for(case, rng)
         r_mm, phi_rad = reference_axes(n, n)
-        t = time.perf_counter()
-        ref = select_batch(inputs, r_mm, phi_rad, params, backend="numpy")
-        out[f"numpy_{case}_s"] = time.perf_counter() - t
+        out[f"numpy_{case}_s"], ref = best_of(args.repeat, select_batch, inputs, r_mm, phi_rad,
+                                              params, backend="numpy")
+        out[f"{case}_threads"] = default_threads(len(inputs) * n * n)
         t = time.perf_counter()
         select_batch(inputs, r_mm, phi_rad, params, backend="brian2", target=args.target)
         out[f"{case}_cold_s"] = time.perf_counter() - t
         if case == "single":
             out["cold_first_run_s"] = time.perf_counter() - t_import
-        t = time.perf_counter()
-        got = select_batch(inputs, r_mm, phi_rad, params, backend="brian2", target=args.target)
-        out[f"{case}_warm_s"] = time.perf_counter() - t
+        out[f"{case}_warm_s"], got = best_of(args.repeat, select_batch, inputs, r_mm, phi_rad,
+                                             params, backend="brian2", target=args.target)
         out[f"{case}_ratio_numpy_over_brian2_warm"] = out[f"numpy_{case}_s"] / out[
             f"{case}_warm_s"]
         out[f"{case}_steps"] = max(r.steps for r in ref)
+        out[f"{case}_converged"] = all(r.converged for r in got)
         same = all(a.winner == b.winner for a, b in zip(ref, got, strict=True))
         out[f"{case}_same_winners"] = same
         log(f"{case}: numpy {out[f'numpy_{case}_s']:.3f} s, brian2 cold "
@@ -88,15 +115,16 @@ def main(argv=None) -> int:
         print(json.dumps(out))
         return 0
     print(f"Approach Vector Selector benchmark (Brian2 target {args.target}, "
-          f"{out['cpus']} CPUs, cache {args.cache})")
+          f"{out['cpus']} CPUs, cache {args.cache}, best of {args.repeat})")
     print(f"{'case':<22}{'numpy s':>10}{'brian2 cold s':>15}{'brian2 warm s':>15}"
-          f"{'numpy/brian2':>14}{'steps':>8}")
+          f"{'numpy/brian2':>14}{'steps':>8}{'threads':>9}{'converged':>11}")
     names = {"single": "(a) 20x20, one run", "batch1000": "(b) 1000 x 20x20",
              "big": "(c) 200x200, one run"}
     for case, label in names.items():
         print(f"{label:<22}{out[f'numpy_{case}_s']:>10.3f}{out[f'{case}_cold_s']:>15.2f}"
               f"{out[f'{case}_warm_s']:>15.3f}"
-              f"{out[f'{case}_ratio_numpy_over_brian2_warm']:>14.2f}{out[f'{case}_steps']:>8}")
+              f"{out[f'{case}_ratio_numpy_over_brian2_warm']:>14.2f}{out[f'{case}_steps']:>8}"
+              f"{out[f'{case}_threads']:>9}{out[f'{case}_converged']!s:>11}")
     print(f"cold first run in this process (imports, code generation, compile, run): "
           f"{out['cold_first_run_s']:.2f} s")
     return 0

@@ -53,3 +53,64 @@ def test_cpp_standalone_agrees_single_and_batched():
     for batch in (1, 3):
         problem = small_problem(batch=batch)
         assert_same(run_numpy(problem), run_brian2(problem, target="cpp_standalone"))
+
+
+def test_neighbour_sum_via_linked_variables_at_every_offset_and_edge():
+    """The masked linked-variable indices reproduce numpy's neighbour sum on a random field."""
+    from cortexmodel.selector.equations import NEIGHBOUR_OFFSETS, neighbour_sum
+    from cortexmodel.selector.network import _indices
+
+    for hood in NEIGHBOUR_OFFSETS:
+        problem = small_problem(batch=2, neighbourhood=hood)
+        idx = _indices(problem)
+        f = np.random.default_rng(1).uniform(size=problem.shape)
+        flat = f.ravel()
+        got = sum(idx[f"nm_{k}"] * flat[idx[f"nb_{k}"]]
+                  for k in range(len(NEIGHBOUR_OFFSETS[hood])))
+        assert np.allclose(got.reshape(f.shape), neighbour_sum(f, hood), rtol=0, atol=1e-15)
+
+
+def test_pool_synapses_sum_rows_columns_and_members():
+    """Each pool receives each of its cells once; the member sums see each row pool once."""
+    from cortexmodel.selector.network import _indices
+
+    problem = small_problem(batch=3)
+    B, n_r, n_phi = problem.shape
+    idx = _indices(problem)
+    f = np.random.default_rng(2).uniform(size=problem.shape)
+    rows = np.bincount(idx["rows_post"], f.ravel()[idx["rows_pre"]], B * n_r)
+    cols = np.bincount(idx["cols_post"], f.ravel()[idx["cols_pre"]], B * n_phi)
+    glob = np.bincount(idx["members_post"], rows[idx["members_pre"]], B)
+    assert np.allclose(rows.reshape(B, n_r), f.sum(axis=2), rtol=0, atol=1e-12)
+    assert np.allclose(cols.reshape(B, n_phi), f.sum(axis=1), rtol=0, atol=1e-12)
+    assert np.allclose(glob, f.sum(axis=(1, 2)), rtol=0, atol=1e-12)
+    # consecutive synapses add into different targets (no serial dependency chain)
+    assert np.all(np.diff(idx["rows_post"]) != 0)
+    assert np.all(np.diff(idx["cols_post"]) != 0)
+
+
+def test_thread_count_validation(monkeypatch):
+    from cortexmodel.errors import ValidationError
+    from cortexmodel.selector.network import OPENMP_MIN_CELLS, THREADS_ENV, default_threads
+
+    monkeypatch.setenv(THREADS_ENV, "3")
+    assert default_threads(10) == 3
+    monkeypatch.setenv(THREADS_ENV, "two")
+    with pytest.raises(ValidationError, match=THREADS_ENV):
+        default_threads(10)
+    monkeypatch.delenv(THREADS_ENV)
+    assert default_threads(OPENMP_MIN_CELLS - 1) == 0
+    with pytest.raises(ValidationError, match="threads"):
+        run_brian2(small_problem(), threads=-1)
+
+
+@pytest.mark.slow
+def test_cpp_standalone_openmp_equals_serial_and_numpy():
+    """OpenMP only parallelises element-wise loops: bit-identical to serial, 1e-9 to numpy."""
+    problem = small_problem(batch=3, neighbourhood="eight")
+    serial = run_brian2(problem, target="cpp_standalone", threads=0)
+    parallel = run_brian2(problem, target="cpp_standalone", threads=2)
+    assert serial.steps == parallel.steps
+    for name in (*STATE, "converged_step", "diverged"):
+        assert np.array_equal(getattr(serial, name), getattr(parallel, name)), name
+    assert_same(run_numpy(problem), parallel)

@@ -4,23 +4,30 @@ Objects (all named, so that compiled code is found again in the cache):
 
 * ``avs_cells``: one neuron per (member b, r_i, phi_j), holding both fields T and F as rate
   variables (the cross-coupling K f[F_ij] / K f[T_ij] is then local);
-* ``avs_pools``: every inhibitory pool, each with a T and an F variable: the row pools U / X
-  of every member, then the column pools V / Y, then the extension's global pools G_T / G_F;
-* ``avs_members``: one neuron per batch member, holding its parameters and the
-  convergence/divergence book-keeping;
-* Synapses ``avs_neighbours`` (the W1 neighbour sums, ``(summed)``), ``avs_to_pools`` (pool
-  inputs, ``(summed)``), ``avs_to_members`` (moving / diverged cell counts) and
-  ``avs_to_batch`` (how many members are done). Pools and member parameters reach the cells
-  through linked variables.
+* ``avs_row_pools`` (U, X of every member's rows) and ``avs_col_pools`` (V, Y of its
+  columns); the extension's global pools G_T, G_F live in ``avs_members``;
+* ``avs_members``: one neuron per batch member, holding its parameters, its global pools and
+  the convergence/divergence book-keeping;
+* the W1 neighbour sums are linked variables: each cell reads f of its (up to eight)
+  neighbours through one integer index per offset, masked at the edges;
+* Synapses with ``(summed)`` variables: ``avs_to_rows`` and ``avs_to_cols`` (pool inputs;
+  the row synapses also count moving cells), ``avs_rows_to_members`` (the global pools' input
+  and the moving-cell count, summed over a member's row pools) and ``avs_to_batch`` (how many
+  members are done). Pools and member parameters reach the cells through linked variables.
 
-The schedule (``when='groups'``, explicit ``order``) follows the step of
+Every per-step reduction is one pass over the cells (rows, columns) or over the much smaller
+set of row pools (global pool, moving count), and the synapses are ordered so that
+consecutive ones add into different targets (no serial dependency chain). The schedule
+(``when='groups'``, explicit ``order``) follows the step of
 :mod:`cortexmodel.selector.equations` exactly, so the network agrees with the numpy reference
 to rounding error. Code generation targets:
 
 * ``cpp_standalone`` (default): compiled once per network *structure* (batch size, grid,
-  neighbourhood, dt, maximum duration, snapshots); inputs and all parameters are variables,
-  so a new problem of the same structure reruns the binary with ``device.run(run_args=...)``
-  and no compilation. The run stops early, in C++, when every member is done.
+  neighbourhood, dt, maximum duration, snapshots, OpenMP threads); inputs and all parameters
+  are variables, so a new problem of the same structure reruns the binary with
+  ``device.run(run_args=...)`` and no compilation. The run stops early, in C++, when every
+  member is done. Cell loops run on ``openmp_threads`` threads; the summed-variable loops stay
+  serial in Brian2, so results do not depend on the thread count.
 * ``numpy`` / ``cython``: Brian2's runtime targets (``numpy`` needs no compiler; tests use it).
 """
 
@@ -67,7 +74,9 @@ class _Built:
 
 _STANDALONE: dict[str, _Built | None] = {"built": None}
 
-CELL_PARAMS = ("I_T", "I_F")
+#: Environment variable with the default number of OpenMP threads of ``cpp_standalone``.
+THREADS_ENV = "CORTEXMODEL_BRIAN_THREADS"
+
 STATE_EQS_CELLS = """
 dT/dt = act * rT / (tau_T * tau_unit) : 1
 dF/dt = act * rF / (tau_F * tau_unit) : 1
@@ -76,14 +85,11 @@ rF : 1
 fT : 1
 fF : 1
 mov : 1
-nbT : 1
-nbF : 1
 I_T : 1 (constant)
 I_F : 1 (constant)
 member : integer (constant)
 row_pool : integer (constant)
 col_pool : integer (constant)
-glob_pool : integer (constant)
 U_r : 1 (linked)
 X_r : 1 (linked)
 V_c : 1 (linked)
@@ -94,17 +100,33 @@ act : 1 (linked)
 """
 LINKED_MEMBER_PARAMS = tuple(p for p in PARAM_NAMES if p not in ("row_norm", "col_norm"))
 
+
+def _neighbour_eqs(n_offsets: int) -> str:
+    """Per offset k: the neighbour's index ``nb_k``, edge mask ``nm_k``, linked f's."""
+    return "".join(f"nb_{k} : integer (constant)\nnm_{k} : 1 (constant)\n"
+                   f"fT_{k} : 1 (linked)\nfF_{k} : 1 (linked)\n" for k in range(n_offsets))
+
+
+def _neighbour_sum(field: str, n_offsets: int) -> str:
+    """sum_nbr f[X_kl] as masked linked variables, in the numpy reference's offset order."""
+    return "(" + " + ".join(f"nm_{k}*f{field}_{k}" for k in range(n_offsets)) + ")"
+
+
 SMOOTH = "clip((X - h0) / (h1 - h0), 0, 1)**2 * (3 - 2 * clip((X - h0) / (h1 - h0), 0, 1))"
 # a cell's status: 1 if moving, + BAD_FLAG if diverged; summed per member in one pass
 BAD_FLAG = 2**20
 RATES_CODE = """
-rT = -T + W0_T*fT + W1_T*nbT + K_T*fF + WI_T*I_T - Wg_T*(clip(U_r - h0, 0, inf) + clip(V_c - h0, 0, inf)) - Wgl_T*clip(GT_m - h0, 0, inf)
-rF = -F + W0_F*fF + W1_F*nbF + K_F*fT + WI_F*I_F - Wg_F*(clip(X_r - h0, 0, inf) + clip(Y_c - h0, 0, inf)) - Wgl_F*clip(GF_m - h0, 0, inf)
+rT = -T + W0_T*fT + W1_T*NB_T + K_T*fF + WI_T*I_T - Wg_T*(clip(U_r - h0, 0, inf) + clip(V_c - h0, 0, inf)) - Wgl_T*clip(GT_m - h0, 0, inf)
+rF = -F + W0_F*fF + W1_F*NB_F + K_F*fT + WI_F*I_F - Wg_F*(clip(X_r - h0, 0, inf) + clip(Y_c - h0, 0, inf)) - Wgl_F*clip(GF_m - h0, 0, inf)
 mov = int(abs(rT) > tol or abs(rF) > tol) + BAD_FLAG * int(not (abs(T) < bound and abs(F) < bound))
 """  # noqa: E501
 MEMBER_EQS = (
     "\n".join(f"{p} : 1 (constant)" for p in PARAM_NAMES)
     + """
+dG_T/dt = act * (-G_T + in_GT) / (tau_P * tau_unit) : 1
+dG_F/dt = act * (-G_F + in_GF) / (tau_P * tau_unit) : 1
+in_GT : 1
+in_GF : 1
 nmov : 1
 nbad : 1
 quiet : 1
@@ -141,43 +163,78 @@ tau_P : 1 (linked)
 act : 1 (linked)
 """
 
+# schedule within a step (when="groups"); the numpy step of equations.py, in this order
+ORDER = {"outputs": 0, "pool_inputs": 1, "global_inputs": 2, "rates": 3, "row_moving": 4,
+         "member_moving": 5, "convergence": 6, "batch_done": 7, "stop": 8, "update": 10}
 
-def _structure_key(problem: Problem, record: bool) -> tuple:
+
+#: Below this many cells (all members) OpenMP costs more than it gains (measured: the
+#: per-step thread synchronisation outweighs the loops), so the default is serial code.
+OPENMP_MIN_CELLS = 50_000
+
+
+def default_threads(n_cells: int) -> int:
+    """OpenMP threads of ``cpp_standalone`` for a network of ``n_cells`` cells.
+
+    ``$CORTEXMODEL_BRIAN_THREADS`` if set (0 means Brian2's serial code), else the CPUs this
+    process may use for networks of at least ``OPENMP_MIN_CELLS`` cells and 0 below. The
+    result does not depend on this number (the parallel loops are element-wise).
+    """
+    raw = os.environ.get(THREADS_ENV)
+    if raw is None:
+        cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (
+            os.cpu_count() or 1)
+        return cpus if n_cells >= OPENMP_MIN_CELLS and cpus > 1 else 0
+    try:
+        threads = int(raw)
+    except ValueError:
+        threads = -1
+    if threads < 0:
+        raise ValidationError(f"must be a non-negative integer, got {raw!r}", obj=THREADS_ENV,
+                              field="threads")
+    return threads
+
+
+def _structure_key(problem: Problem, record: bool, threads: int) -> tuple:
     return (problem.shape, problem.neighbourhood, problem.dt_tau, problem.max_steps,
-            problem.tau_s, bool(record))
+            problem.tau_s, bool(record), int(threads))
 
 
 def _indices(problem: Problem):
+    """Index arrays of the cells, pools and synapses (built with numpy, not ``condition``).
+
+    Synapses into pools and members are ordered so that consecutive synapses add into
+    different targets; each target still receives its terms in ascending order.
+    """
     B, n_r, n_phi = problem.shape
     b, i, j = np.meshgrid(np.arange(B), np.arange(n_r), np.arange(n_phi), indexing="ij")
-    cell = (b * n_r * n_phi + i * n_phi + j).ravel()
-    pre, post = [], []
-    for di, dj in NEIGHBOUR_OFFSETS[problem.neighbourhood]:
-        ok = ((i + di >= 0) & (i + di < n_r) & (j + dj >= 0) & (j + dj < n_phi)).ravel()
-        src = (b * n_r * n_phi + (i + di) * n_phi + (j + dj)).ravel()
-        pre.append(src[ok])
-        post.append(cell[ok])
-    row_pool = (b * n_r + i).ravel()
-    col_pool = (B * n_r + b * n_phi + j).ravel()
-    glob_pool = (B * (n_r + n_phi) + b).ravel()
-    pool_member = np.concatenate([np.repeat(np.arange(B), n_r), np.repeat(np.arange(B), n_phi),
-                                  np.arange(B)])
-    return {
-        "member": b.ravel().astype(np.int32),
-        "row_pool": row_pool.astype(np.int32),
-        "col_pool": col_pool.astype(np.int32),
-        "glob_pool": glob_pool.astype(np.int32),
-        "pool_member": pool_member.astype(np.int32),
-        "pool_pre": np.tile(cell, 3).astype(np.int32),
-        "pool_post": np.concatenate([row_pool, col_pool, glob_pool]).astype(np.int32),
-        "nb_pre": np.concatenate(pre).astype(np.int32),
-        "nb_post": np.concatenate(post).astype(np.int32),
+    cell = b * n_r * n_phi + i * n_phi + j
+    row_pool = b * n_r + i
+    col_pool = b * n_phi + j
+    idx = {
+        "member": b.ravel(), "row_pool": row_pool.ravel(), "col_pool": col_pool.ravel(),
+        "row_pool_member": np.repeat(np.arange(B), n_r),
+        "col_pool_member": np.repeat(np.arange(B), n_phi),
+        # rows: j outer, i inner within a member (consecutive synapses, different rows)
+        "rows_pre": cell.transpose(0, 2, 1).ravel(),
+        "rows_post": row_pool.transpose(0, 2, 1).ravel(),
+        # columns: natural cell order (consecutive cells are in different columns)
+        "cols_pre": cell.ravel(), "cols_post": col_pool.ravel(),
+        # row pools -> members: row i outer, member inner
+        "members_pre": (np.arange(B)[None, :] * n_r + np.arange(n_r)[:, None]).ravel(),
+        "members_post": np.tile(np.arange(B), n_r),
     }
+    for k, (di, dj) in enumerate(NEIGHBOUR_OFFSETS[problem.neighbourhood]):
+        ok = (i + di >= 0) & (i + di < n_r) & (j + dj >= 0) & (j + dj < n_phi)
+        idx[f"nb_{k}"] = np.where(ok, cell + di * n_phi + dj, cell).ravel()  # self if absent
+        idx[f"nm_{k}"] = ok.ravel().astype(np.float32)
+    return {k: (v if v.dtype == np.float32 else v.astype(np.int32)) for k, v in idx.items()}
 
 
 def _build(b2, problem: Problem, record: bool, standalone: bool) -> _Built:
     """Create the network objects for the structure of ``problem``."""
     B, n_r, n_phi = problem.shape
+    n_nb = len(NEIGHBOUR_OFFSETS[problem.neighbourhood])
     dt = problem.dt_tau * problem.tau_s * b2.second
     clock = b2.Clock(dt=dt, name="avs_clock")
     idx = _indices(problem)
@@ -185,71 +242,82 @@ def _build(b2, problem: Problem, record: bool, standalone: bool) -> _Built:
         raise ValidationError(f"grid {n_r} x {n_phi} too large for one member", field="I_T")
     ns = {"tau_unit": problem.tau_s * b2.second, "inf": np.inf, "n_members": float(B),
           "BAD_FLAG": float(BAD_FLAG)}
+    upd = ORDER["update"]
 
-    members = b2.NeuronGroup(B, MEMBER_EQS, clock=clock, name="avs_members", namespace=ns,
-                             order=10)
-    cells = b2.NeuronGroup(B * n_r * n_phi, STATE_EQS_CELLS
+    members = b2.NeuronGroup(B, MEMBER_EQS, method="euler", clock=clock, name="avs_members",
+                             namespace=ns, order=upd)
+    cells = b2.NeuronGroup(B * n_r * n_phi, STATE_EQS_CELLS + _neighbour_eqs(n_nb)
                            + "\n".join(f"{p} : 1 (linked)" for p in LINKED_MEMBER_PARAMS)
                            + "\ntol : 1 (linked)\nbound : 1 (linked)",
-                           method="euler", clock=clock, name="avs_cells", namespace=ns, order=10)
-    # pools: the row pools (U, X) of every member, then the column pools (V, Y), then the
-    # extension's global pools (G_T, G_F), as one group
-    n_pools = B * (n_r + n_phi + 1)
-    pools = b2.NeuronGroup(n_pools, POOL_EQS, method="euler", clock=clock, name="avs_pools",
-                           namespace=ns, order=10)
-    for name, value in idx.items():
-        if name in ("member", "row_pool", "col_pool", "glob_pool"):
-            setattr(cells, name, value)
-    pools.member = idx["pool_member"]
+                           method="euler", clock=clock, name="avs_cells", namespace=ns,
+                           order=upd, dtype={f"nm_{k}": np.float32 for k in range(n_nb)})
+    row_pools = b2.NeuronGroup(B * n_r, POOL_EQS + "nmov : 1\n", method="euler", clock=clock,
+                               name="avs_row_pools", namespace=ns, order=upd)
+    col_pools = b2.NeuronGroup(B * n_phi, POOL_EQS, method="euler", clock=clock,
+                               name="avs_col_pools", namespace=ns, order=upd)
+    for name in ("member", "row_pool", "col_pool",
+                 *(f"n{x}_{k}" for k in range(n_nb) for x in "bm")):
+        setattr(cells, name, idx[name])
+    row_pools.member = idx["row_pool_member"]
+    col_pools.member = idx["col_pool_member"]
     for name in (*LINKED_MEMBER_PARAMS, "tol", "bound", "act"):
         setattr(cells, name, b2.linked_var(members, name, index="member"))
-    for var, pool_var, pool_index in (("U_r", "P_T", "row_pool"), ("X_r", "P_F", "row_pool"),
-                                      ("V_c", "P_T", "col_pool"), ("Y_c", "P_F", "col_pool"),
-                                      ("GT_m", "P_T", "glob_pool"),
-                                      ("GF_m", "P_F", "glob_pool")):
-        setattr(cells, var, b2.linked_var(pools, pool_var, index=pool_index))
-    pools.tau_P = b2.linked_var(members, "tau_P", index="member")
-    pools.act = b2.linked_var(members, "act", index="member")
+    for var, group, pool_var, index in (
+            ("U_r", row_pools, "P_T", "row_pool"), ("X_r", row_pools, "P_F", "row_pool"),
+            ("V_c", col_pools, "P_T", "col_pool"), ("Y_c", col_pools, "P_F", "col_pool"),
+            ("GT_m", members, "G_T", "member"), ("GF_m", members, "G_F", "member")):
+        setattr(cells, var, b2.linked_var(group, pool_var, index=index))
+    for k in range(n_nb):
+        setattr(cells, f"fT_{k}", b2.linked_var(cells, "fT", index=f"nb_{k}"))
+        setattr(cells, f"fF_{k}", b2.linked_var(cells, "fF", index=f"nb_{k}"))
+    for pools in (row_pools, col_pools):
+        pools.tau_P = b2.linked_var(members, "tau_P", index="member")
+        pools.act = b2.linked_var(members, "act", index="member")
 
     outputs = cells.run_regularly(
         SMOOTH.replace("X", "T").join(["fT = ", "\n"]) + SMOOTH.replace("X", "F").join(
-            ["fF = ", "\n"]), when="groups", order=0, name="avs_outputs")
-    neighbours = b2.Synapses(cells, cells, "nbT_post = fT_pre : 1 (summed)\n"
-                             "nbF_post = fF_pre : 1 (summed)", clock=clock,
-                             name="avs_neighbours", namespace=ns)
-    neighbours.connect(i=idx["nb_pre"], j=idx["nb_post"])
-    to_pools = b2.Synapses(cells, pools, "in_T_post = fT_pre : 1 (summed)\n"
-                           "in_F_post = fF_pre : 1 (summed)", clock=clock, name="avs_to_pools",
-                           namespace=ns)
-    to_pools.connect(i=idx["pool_pre"], j=idx["pool_post"])
-    rates = cells.run_regularly(RATES_CODE, when="groups", order=2, name="avs_rates")
-    to_members = b2.Synapses(cells, members, "nmov_post = mov_pre : 1 (summed)", clock=clock,
-                             name="avs_to_members", namespace=ns)
-    to_members.connect(i=np.arange(B * n_r * n_phi, dtype=np.int32), j=idx["member"])
-    monitor_code = members.run_regularly(MONITOR_CODE, when="groups", order=4,
-                                         name="avs_convergence")
-    for syn in (neighbours, to_pools):
-        for upd in syn.summed_updaters.values():
-            upd.order = 1
-    for upd in to_members.summed_updaters.values():
-        upd.order = 3
-    objects = [members, cells, pools, outputs, neighbours, to_pools, rates, to_members,
-               monitor_code]
+            ["fF = ", "\n"]), when="groups", order=ORDER["outputs"], name="avs_outputs")
+    summed = "in_T_post = fT_pre : 1 (summed)\nin_F_post = fF_pre : 1 (summed)\n"
+    to_rows = b2.Synapses(cells, row_pools, summed + "nmov_post = mov_pre : 1 (summed)",
+                          clock=clock, name="avs_to_rows", namespace=ns)
+    to_rows.connect(i=idx["rows_pre"], j=idx["rows_post"])
+    to_cols = b2.Synapses(cells, col_pools, summed, clock=clock, name="avs_to_cols",
+                          namespace=ns)
+    to_cols.connect(i=idx["cols_pre"], j=idx["cols_post"])
+    rows_to_members = b2.Synapses(row_pools, members, "in_GT_post = in_T_pre : 1 (summed)\n"
+                                  "in_GF_post = in_F_pre : 1 (summed)\n"
+                                  "nmov_post = nmov_pre : 1 (summed)", clock=clock,
+                                  name="avs_rows_to_members", namespace=ns)
+    rows_to_members.connect(i=idx["members_pre"], j=idx["members_post"])
+    rates = cells.run_regularly(
+        RATES_CODE.replace("NB_T", _neighbour_sum("T", n_nb)).replace(
+            "NB_F", _neighbour_sum("F", n_nb)),
+        when="groups", order=ORDER["rates"], name="avs_rates")
+    monitor_code = members.run_regularly(MONITOR_CODE, when="groups",
+                                         order=ORDER["convergence"], name="avs_convergence")
+    for syn, var, order in ((to_rows, "in_T", "pool_inputs"), (to_rows, "in_F", "pool_inputs"),
+                            (to_cols, "in_T", "pool_inputs"), (to_cols, "in_F", "pool_inputs"),
+                            (to_rows, "nmov", "row_moving"),
+                            (rows_to_members, "in_GT", "global_inputs"),
+                            (rows_to_members, "in_GF", "global_inputs"),
+                            (rows_to_members, "nmov", "member_moving")):
+        syn.summed_updaters[f"{var}_post"].order = ORDER[order]
+    objects = [members, cells, row_pools, col_pools, outputs, to_rows, to_cols,
+               rows_to_members, rates, monitor_code]
 
     if standalone:
         stop_fn = _stop_function(b2)
         batch = b2.NeuronGroup(1, "ndone : 1\nstopped : 1", clock=clock, name="avs_batch",
-                               namespace={**ns, "stop_when": stop_fn}, order=10)
+                               namespace={**ns, "stop_when": stop_fn}, order=upd)
         to_batch = b2.Synapses(members, batch, "ndone_post = done_pre : 1 (summed)",
                                clock=clock, name="avs_to_batch", namespace=ns)
         to_batch.connect(i=np.arange(B, dtype=np.int32), j=np.zeros(B, dtype=np.int32))
-        for upd in to_batch.summed_updaters.values():
-            upd.order = 5
+        to_batch.summed_updaters["ndone_post"].order = ORDER["batch_done"]
         stopper = batch.run_regularly("stopped = stop_when(1.0 * int(ndone > n_members - 0.5))",
-                                      when="groups", order=6, name="avs_stop")
+                                      when="groups", order=ORDER["stop"], name="avs_stop")
         objects += [batch, to_batch, stopper]
     else:
-        @b2.network_operation(clock=clock, when="groups", order=6, name="avs_stop")
+        @b2.network_operation(clock=clock, when="groups", order=ORDER["stop"], name="avs_stop")
         def _stop():
             if np.all(members.done[:] > 0.5):
                 net.stop()
@@ -261,7 +329,8 @@ def _build(b2, problem: Problem, record: bool, standalone: bool) -> _Built:
                                   name="avs_snapshots", when="start")
         objects.append(monitor)
     net = b2.Network(*objects, name="avs_network")
-    groups = {"cells": cells, "members": members, "pools": pools}
+    groups = {"cells": cells, "members": members, "row_pools": row_pools,
+              "col_pools": col_pools}
     return _Built(key=(), net=net, groups=groups, monitor=monitor, directory=None)
 
 
@@ -291,9 +360,8 @@ def _initial_values(problem: Problem) -> dict[tuple[str, str], np.ndarray]:
         ("members", "tol"): np.full(B, problem.tol_per_tau),
         ("members", "bound"): np.full(B, problem.divergence_bound),
         ("members", "act"): np.ones(B),
-        ("pools", "norm"): np.concatenate([np.repeat(problem.params["row_norm"], n_r),
-                                           np.repeat(problem.params["col_norm"], n_phi),
-                                           np.ones(B)]),
+        ("row_pools", "norm"): np.repeat(problem.params["row_norm"], n_r),
+        ("col_pools", "norm"): np.repeat(problem.params["col_norm"], n_phi),
     }
     for name in PARAM_NAMES:
         vals[("members", name)] = problem.params[name]
@@ -302,9 +370,8 @@ def _initial_values(problem: Problem) -> dict[tuple[str, str], np.ndarray]:
 
 def _collect(groups, problem: Problem, monitor, snapshot_steps) -> RunState:
     B, n_r, n_phi = problem.shape
-    cells, members, pools = (groups[k] for k in ("cells", "members", "pools"))
-    PT, PF = np.asarray(pools.P_T[:]), np.asarray(pools.P_F[:])
-    nr, nc = B * n_r, B * n_phi
+    cells, members, rows, cols = (groups[k] for k in ("cells", "members", "row_pools",
+                                                      "col_pools"))
     step = np.asarray(members.step[:])
     conv = np.asarray(members.conv_step[:])
     done = np.asarray(members.done[:]) > 0.5
@@ -320,26 +387,34 @@ def _collect(groups, problem: Problem, monitor, snapshot_steps) -> RunState:
     return RunState(
         T=np.asarray(cells.T[:]).reshape(B, n_r, n_phi).copy(),
         F=np.asarray(cells.F[:]).reshape(B, n_r, n_phi).copy(),
-        U=PT[:nr].reshape(B, n_r).copy(), X=PF[:nr].reshape(B, n_r).copy(),
-        V=PT[nr:nr + nc].reshape(B, n_phi).copy(), Y=PF[nr:nr + nc].reshape(B, n_phi).copy(),
-        G_T=PT[nr + nc:].copy(), G_F=PF[nr + nc:].copy(),
+        U=np.asarray(rows.P_T[:]).reshape(B, n_r).copy(),
+        X=np.asarray(rows.P_F[:]).reshape(B, n_r).copy(),
+        V=np.asarray(cols.P_T[:]).reshape(B, n_phi).copy(),
+        Y=np.asarray(cols.P_F[:]).reshape(B, n_phi).copy(),
+        G_T=np.asarray(members.G_T[:]).copy(), G_F=np.asarray(members.G_F[:]).copy(),
         converged_step=conv_step, diverged=diverged, steps=int(step.max()), snapshots=snaps,
     )
 
 
 def run_brian2(problem: Problem, target: str = "cpp_standalone",
-               snapshot_steps: tuple[int, ...] = ()) -> RunState:
+               snapshot_steps: tuple[int, ...] = (), threads: int | None = None) -> RunState:
     """Run ``problem`` on the Brian2 network with code-generation ``target``.
 
     The model is the same for every target; only where and how the code runs differs.
+    ``threads`` is the number of OpenMP threads of ``cpp_standalone`` (``None``:
+    :func:`default_threads`; 0: serial); the result is the same for every thread count.
     """
     if target not in TARGETS:
         raise ValidationError(f"unknown Brian2 target {target!r}", field="target",
                               allowed=TARGETS)
+    if threads is not None and (not isinstance(threads, int) or threads < 0):
+        raise ValidationError(f"must be a non-negative integer, got {threads!r}",
+                              field="threads")
     b2 = import_brian2()
     record = bool(snapshot_steps)
     if target == "cpp_standalone":
-        return _run_standalone(b2, problem, record, snapshot_steps)
+        threads = default_threads(int(np.prod(problem.shape))) if threads is None else threads
+        return _run_standalone(b2, problem, record, snapshot_steps, threads)
     b2.prefs.codegen.target = target
     b2.device.reinit() if b2.get_device().__class__.__name__ != "RuntimeDevice" else None
     b2.set_device("runtime")
@@ -352,8 +427,9 @@ def run_brian2(problem: Problem, target: str = "cpp_standalone",
     return _collect(built.groups, problem, built.monitor, snapshot_steps)
 
 
-def _run_standalone(b2, problem: Problem, record: bool, snapshot_steps) -> RunState:
-    key = _structure_key(problem, record)
+def _run_standalone(b2, problem: Problem, record: bool, snapshot_steps,
+                    threads: int) -> RunState:
+    key = _structure_key(problem, record, threads)
     built = _STANDALONE["built"]
     if built is None or built.key != key:
         digest = hashlib.sha1(repr(key).encode()).hexdigest()[:12]
@@ -361,7 +437,7 @@ def _run_standalone(b2, problem: Problem, record: bool, snapshot_steps) -> RunSt
         b2.set_device("cpp_standalone", build_on_run=False, directory=str(directory))
         b2.device.reinit()
         b2.device.activate(build_on_run=False, directory=str(directory))
-        b2.prefs.devices.cpp_standalone.openmp_threads = 0
+        b2.prefs.devices.cpp_standalone.openmp_threads = threads
         built = _build(b2, problem, record, standalone=True)
         built.key = key
         built.directory = directory
