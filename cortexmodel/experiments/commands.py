@@ -35,6 +35,26 @@ def register(subparsers) -> None:
         help="run on a Dask distributed cluster, e.g. tcp://host:8786",
     )
     p.set_defaults(func=_sweep)
+
+    p = subparsers.add_parser("lesion", help="lesion areas and compare with the intact circuit")
+    p.add_argument(
+        "areas",
+        nargs="+",
+        metavar="AREA",
+        help="areas or groups to lesion, one at a time (e.g. SMA area5 SI)",
+    )
+    p.add_argument(
+        "--config",
+        type=Path,
+        default=None,
+        help="lesion study config (default: configs/lesions.yaml)",
+    )
+    p.add_argument("--severity", type=float, default=None, help="lesion severity in [0, 1]")
+    p.add_argument("--out", type=Path, required=True, help="output folder (resumes if it exists)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes")
+    p.add_argument("--no-figures", action="store_true", help="skip the trace figures")
+    p.add_argument("--json", action="store_true", help="print lesions.json to stdout")
+    p.set_defaults(func=_lesion)
     from cortexmodel.circuit.commands import EXTRA_VALIDATORS
     from cortexmodel.experiments.config import is_experiment_config
 
@@ -81,4 +101,28 @@ def _sweep(args) -> int:
         f"summary: {result['summary']}",
         file=sys.stderr,
     )
+    return 0
+
+
+def _lesion(args) -> int:
+    from cortexmodel.errors import ValidationError
+    from cortexmodel.experiments.lesion_study import run_lesion_study, study_config
+    from cortexmodel.experiments.sweep import lesion_sets, load_sweep
+    from cortexmodel.paths import CONFIGS_DIR
+
+    if args.severity is not None and not 0.0 <= args.severity <= 1.0:
+        raise ValidationError(f"got {args.severity}", field="--severity", allowed=["0 to 1"])
+    base = load_sweep(args.config or CONFIGS_DIR / "lesions.yaml")
+    config = study_config(base, list(args.areas), args.severity)
+    lesion_sets(config)  # resolves every AREA now, with a named error
+    doc = run_lesion_study(config, args.out, jobs=args.jobs, figures=not args.no_figures)
+    for name, entry in doc["lesions"].items():
+        marks = ", ".join(("yes" if f["reproduced"] else "no") for f in entry["findings"]) or "-"
+        print(f"lesion {name}: findings reproduced: {marks}", file=sys.stderr)
+    print(
+        f"lesion: wrote {args.out}/report.md, lesions.json, metrics and findings tables",
+        file=sys.stderr,
+    )
+    if args.json:
+        print(json.dumps(doc, indent=2))
     return 0

@@ -74,8 +74,9 @@ def trial_params(parameters: Mapping[str, float]):
     base = default_params()
     if not parameters:
         return base
-    return validate_model(TrialParams, {**base.model_dump(), **dict(parameters)},
-                          obj="trial_parameters")
+    return validate_model(
+        TrialParams, {**base.model_dump(), **dict(parameters)}, obj="trial_parameters"
+    )
 
 
 def default_trial_function() -> TrialFunction:

@@ -33,7 +33,7 @@ from cortexmodel.errors import CortexmodelError, ValidationError
 from cortexmodel.experiments.runner import Progress
 from cortexmodel.io import write_json_atomic, write_text_atomic
 
-DEFAULT_RUN = "cortexmodel.experiments.lesion_runs:run_lesion_trial"
+DEFAULT_RUN = "cortexmodel.experiments.lesions:run_lesion_trial"
 
 
 class SweepConfig(Description):
@@ -42,7 +42,10 @@ class SweepConfig(Description):
     Attributes
     ----------
     lesions
-        Lesion sets: ``intact``, an area (``SMA``) or a list of areas lesioned together.
+        Lesion sets: ``intact``, an area (``SMA``), a group named in ``groups`` (``SI``) or a
+        list of areas lesioned together.
+    groups
+        Named groups of areas lesioned together, e.g. ``SI: [area3a, area3b, area1, area2]``.
     severities
         Severities in [0, 1] applied to every non-intact lesion set.
     parameters
@@ -57,6 +60,7 @@ class SweepConfig(Description):
     trials_per_condition: int = pydantic.Field(default=1, ge=1, le=100)
     seed: int = pydantic.Field(default=0, ge=0)
     lesions: tuple[str | tuple[str, ...], ...] = ("intact",)
+    groups: dict[str, tuple[str, ...]] = pydantic.Field(default_factory=dict)
     severities: tuple[pydantic.confloat(ge=0.0, le=1.0), ...] = (1.0,)
     parameters: dict[str, tuple[float, ...]] = pydantic.Field(default_factory=dict)
     run: str = DEFAULT_RUN
@@ -78,6 +82,7 @@ class RunSpec:
     seed: int
     lesions: tuple[tuple[str, float], ...] = ()
     parameters: tuple[tuple[str, float], ...] = ()
+    label: str = ""
 
     @property
     def key(self) -> str:
@@ -87,7 +92,7 @@ class RunSpec:
 
     @property
     def lesion_label(self) -> str:
-        return "+".join(a for a, _ in self.lesions) or "intact"
+        return self.label or "+".join(a for a, _ in self.lesions) or "intact"
 
     @property
     def severity(self) -> float:
@@ -101,7 +106,43 @@ def load_sweep(path: str | os.PathLike) -> SweepConfig:
         resolve_run(config.run)
     except CortexmodelError as err:
         raise ValidationError(str(err), file=str(path), obj="sweep", field="run") from None
+    try:
+        lesion_sets(config)
+    except ValidationError as err:
+        raise ValidationError(
+            err.message, file=str(path), obj="sweep", field=err.field, allowed=err.allowed
+        ) from None
     return config
+
+
+def lesion_sets(config: SweepConfig) -> list[tuple[str, tuple[str, ...]]]:
+    """The config's lesion sets as ``(label, area ids)``, names resolved on the circuit.
+
+    ``intact`` gives ``("intact", ())``; a group gives its name and areas; an area its id.
+    """
+    from cortexmodel.circuit import load_circuit
+
+    circuit = load_circuit()
+    out = []
+    for i, entry in enumerate(config.lesions):
+        names = (entry,) if isinstance(entry, str) else tuple(entry)
+        names = tuple(n for n in names if n != "intact")
+        if not names:
+            out.append(("intact", ()))
+            continue
+        areas: list[str] = []
+        for name in names:
+            members = config.groups.get(name, (name,))
+            for member in members:
+                try:
+                    areas.append(circuit.resolve(member))
+                except ValidationError as err:
+                    raise ValidationError(
+                        err.message, field=f"lesions[{i}]", allowed=[*config.groups, *circuit.ids]
+                    ) from None
+        label = "+".join(names)
+        out.append((label, tuple(dict.fromkeys(areas))))
+    return out
 
 
 def resolve_run(name: str) -> Callable[[RunSpec], Mapping[str, Any]]:
@@ -119,14 +160,12 @@ def plan_runs(config: SweepConfig) -> list[RunSpec]:
 
     Trial seeds depend only on (seed, condition, trial), so intact and lesioned runs share them.
     """
-    sets = []
-    for entry in config.lesions:
-        areas = (entry,) if isinstance(entry, str) else tuple(entry)
-        areas = tuple(a for a in areas if a != "intact")
+    sets: list[tuple[str, tuple[tuple[str, float], ...]]] = []
+    for label, areas in lesion_sets(config):
         if not areas:
-            sets.append(())
+            sets.append(("intact", ()))
         else:
-            sets += [tuple((a, float(s)) for a in areas) for s in config.severities]
+            sets += [(label, tuple((a, float(s)) for a in areas)) for s in config.severities]
     sets = list(dict.fromkeys(sets))
     names = sorted(config.parameters)
     grids = [
@@ -139,9 +178,9 @@ def plan_runs(config: SweepConfig) -> list[RunSpec]:
             seed = int(
                 np.random.SeedSequence([config.seed, *key.encode(), trial]).generate_state(1)[0]
             )
-            for lesion_set in sets:
+            for label, lesion_set in sets:
                 for params in grids:
-                    runs.append(RunSpec(key, trial, seed, lesion_set, params))
+                    runs.append(RunSpec(key, trial, seed, lesion_set, params, label))
     return runs
 
 
