@@ -1,0 +1,134 @@
+"""Calibrate the trial parameters on a few Waterloo conditions; the rest are predictions.
+
+Procedure (issue 5/6: "calibrate with a documented procedure on some conditions, and report
+the others as predictions"):
+
+1. Calibration conditions: R-4-90-MM and R-4-45-SM, two of the eight relaxed 40 mm
+   conditions of tables 6 and 8-13, one per orientation and reach direction. The other six
+   (and all 24 conditions without a table) are not used.
+2. Free parameters: the Move_fast and Preshape durations (when the aperture peaks) and the
+   preshape clearance (how wide it opens), on a small grid (below).
+3. Loss: for every cell of tables 6 and 8-13 of the calibration conditions, the squared
+   difference in units of the subject's sd, d = (model mean - subject mean) / subject sd;
+   each table's cells are averaged first and the tables then weighted equally, so no table can
+   be fitted while the others drift.
+4. The grid point with the least loss wins. Its table goes to
+   ``tools/calibrate_waterloo_table.md``; ``--write`` stores the winner in
+   ``configs/waterloo.yaml`` (``trial_parameters`` and ``calibration_conditions``).
+
+    python tools/calibrate_waterloo.py [--jobs 2] [--trials 3] [--write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from cortexmodel.experiments.config import ExperimentConfig, load_experiment  # noqa: E402
+from cortexmodel.experiments.report import SNAPSHOT_TABLES  # noqa: E402
+from cortexmodel.experiments.runner import run_experiment  # noqa: E402
+from cortexmodel.paths import load_reference  # noqa: E402
+
+CALIBRATION = ("R-4-90-MM", "R-4-45-SM")
+GRID = {
+    "move_fast_duration_s": (0.6, 0.7, 0.8),
+    "preshape_duration_s": (0.55, 0.65, 0.75),
+    "preshape_clearance_mm": (35.0, 40.0, 50.0),
+}
+
+
+def loss(summary: dict, conditions=CALIBRATION) -> tuple[float, dict[str, float]]:
+    """Equal-weight mean over tables of the mean squared d (subject sd units) of their cells."""
+    ref = load_reference()
+    per_table: dict[str, list[float]] = {"table6": []}
+    for key in conditions:
+        s, m = ref["table6_peak_aperture"][key], summary[key]
+        per_table["table6"] += [
+            ((m["peak_aperture_mm"][0] - s["aperture"][0]) / s["aperture"][1]) ** 2,
+            ((m["peak_time_pct"][0] - s["time"][0]) / s["time"][1]) ** 2,
+        ]
+        for table, (measure, _) in SNAPSHOT_TABLES.items():
+            cells = per_table.setdefault(table, [])
+            for which in ("initial", "peak", "final"):
+                mean, sd = ref[table][key][which]
+                cells.append(((m[measure][which][0] - mean) / sd) ** 2)
+    means = {t: float(np.mean(v)) for t, v in per_table.items()}
+    return float(np.mean(list(means.values()))), means
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--trials", type=int, default=3)
+    parser.add_argument(
+        "--write", action="store_true", help="store the winner in configs/waterloo.yaml"
+    )
+    args = parser.parse_args()
+    base = load_experiment(ROOT / "configs" / "waterloo.yaml")
+    names = list(GRID)
+    rows = []
+    combos = list(itertools.product(*GRID.values()))
+    for n, values in enumerate(combos, 1):
+        params = dict(zip(names, values, strict=True))
+        data = base.model_dump()
+        data.update(
+            conditions=CALIBRATION, trials_per_condition=args.trials, trial_parameters=params
+        )
+        config = ExperimentConfig.model_validate(data)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = run_experiment(config, tmp, jobs=args.jobs, progress=False, figures=False)
+        total, tables = loss(out["summary"])
+        rows.append((total, params, tables))
+        print(f"[{n}/{len(combos)}] {params} loss {total:.2f}", file=sys.stderr, flush=True)
+    rows.sort(key=lambda r: r[0])
+    tables = list(rows[0][2])
+    lines = [
+        "# Calibration of the trial parameters (tools/calibrate_waterloo.py)",
+        "",
+        f"Calibration conditions: {', '.join(CALIBRATION)}; {args.trials} trials each, seed "
+        f"{base.seed}. Loss: mean over tables of the mean squared d (subject sd units).",
+        "",
+        "| rank | " + " | ".join(names) + " | loss | " + " | ".join(tables) + " |",
+        "|---" * (len(names) + len(tables) + 2) + "|",
+    ]
+    for rank, (total, params, per) in enumerate(rows, 1):
+        lines.append(
+            f"| {rank} | "
+            + " | ".join(f"{params[k]:g}" for k in names)
+            + f" | {total:.2f} | "
+            + " | ".join(f"{per[t]:.1f}" for t in tables)
+            + " |"
+        )
+    table_path = ROOT / "tools" / "calibrate_waterloo_table.md"
+    table_path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    best = rows[0][1]
+    print(f"best: {best} (loss {rows[0][0]:.2f}); table: {table_path}")
+    if args.write:
+        import yaml
+
+        path = ROOT / "configs" / "waterloo.yaml"
+        text = path.read_text(encoding="utf-8")
+        head = text[: text.index("trial_parameters:")]
+        tail = yaml.safe_dump(
+            {"trial_parameters": best, "calibration_conditions": list(CALIBRATION)}, sort_keys=False
+        )
+        path.write_text(
+            head + "# trial_parameters: chosen by tools/calibrate_waterloo.py on the "
+            "calibration conditions\n" + tail,
+            encoding="utf-8",
+        )
+        load_experiment(path)
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
