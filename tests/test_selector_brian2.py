@@ -100,6 +100,12 @@ def test_thread_count_validation(monkeypatch):
         default_threads(10)
     monkeypatch.delenv(THREADS_ENV)
     assert default_threads(OPENMP_MIN_CELLS - 1) == 0
+    # OpenMP only with two free CPUs: a busy core makes every parallel loop wait
+    monkeypatch.setattr("os.sched_getaffinity", lambda pid: {0, 1})
+    monkeypatch.setattr("os.getloadavg", lambda: (0.2, 0.2, 0.2))
+    assert default_threads(OPENMP_MIN_CELLS) == 2
+    monkeypatch.setattr("os.getloadavg", lambda: (1.0, 1.0, 1.0))
+    assert default_threads(OPENMP_MIN_CELLS) == 0
     with pytest.raises(ValidationError, match="threads"):
         run_brian2(small_problem(), threads=-1)
 

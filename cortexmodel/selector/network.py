@@ -170,21 +170,30 @@ ORDER = {"outputs": 0, "pool_inputs": 1, "global_inputs": 2, "rates": 3, "row_mo
 
 #: Below this many cells (all members) OpenMP costs more than it gains (measured: the
 #: per-step thread synchronisation outweighs the loops), so the default is serial code.
-OPENMP_MIN_CELLS = 50_000
+OPENMP_MIN_CELLS = 20_000
+#: OpenMP needs idle cores: with a busy core, every one of the ~12 parallel loops per step
+#: waits at its barrier for a descheduled thread (measured 2-8x slower than serial). A CPU
+#: counts as free while the 1-minute load average leaves it this much of a CPU (so on two
+#: cores: OpenMP below a load of 0.75).
+OPENMP_LOAD_SLACK = 0.75
 
 
 def default_threads(n_cells: int) -> int:
     """OpenMP threads of ``cpp_standalone`` for a network of ``n_cells`` cells.
 
-    ``$CORTEXMODEL_BRIAN_THREADS`` if set (0 means Brian2's serial code), else the CPUs this
-    process may use for networks of at least ``OPENMP_MIN_CELLS`` cells and 0 below. The
-    result does not depend on this number (the parallel loops are element-wise).
+    ``$CORTEXMODEL_BRIAN_THREADS`` if set (0 means Brian2's serial code). Otherwise, for
+    networks of at least ``OPENMP_MIN_CELLS`` cells, the free CPUs of this process
+    (``floor(cpus - load + OPENMP_LOAD_SLACK)``) if at least two are free, and 0 otherwise.
+    The result does not depend on this number (the parallel loops are element-wise; the
+    summed-variable loops stay serial).
     """
     raw = os.environ.get(THREADS_ENV)
     if raw is None:
         cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (
             os.cpu_count() or 1)
-        return cpus if n_cells >= OPENMP_MIN_CELLS and cpus > 1 else 0
+        load = os.getloadavg()[0] if hasattr(os, "getloadavg") else 0.0
+        free = min(cpus, int(cpus - load + OPENMP_LOAD_SLACK))
+        return free if n_cells >= OPENMP_MIN_CELLS and free >= 2 else 0
     try:
         threads = int(raw)
     except ValueError:
