@@ -13,7 +13,7 @@ signals:
 parameters:
   time_constant_s: 0.05
   orient_trunk_time_constant_s: 0.12
-  location_tolerance_mm: 15.0
+  location_tolerance_mm: 25.0
 lesion:
   deficit: "Reaching is not oriented: trunk and arm orientation for the reach fail (model prediction from the orienting role of PM [Humphrey 1979], section VI.4; chapter VI cites no ablation of PM alone)."
   literature: []

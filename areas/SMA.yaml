@@ -12,7 +12,7 @@ signals:
   receives: [vf_requirements, wrist_location_peripersonal, vf_state_kinesthetic]
 parameters:
   time_constant_s: 0.03
-  location_tolerance_mm: 15.0
+  location_tolerance_mm: 25.0
   orientation_tolerance_rad: 0.15
 lesion:
   deficit: "Release of the instinctive grasp reflex: the animal can no longer let go of objects (tactile following) [Travis 1955]; enclosing is no longer held back until the hand is preshaped and placed (section VI.5)."

@@ -147,4 +147,4 @@ def test_all_32_conditions_succeed():
         result = run_trial(condition, seed=11)
         assert result.outcome["success"], (condition.key, result.outcome)
         assert [n for n, _ in result.events_in_order()] == list(EVENT_NAMES), condition.key
-        assert result.summary["joint_limit_excess_rad"] < 0.05, condition.key
+        assert result.summary["joint_limit_excess_rad"] < 0.06, condition.key

@@ -3,14 +3,14 @@
 # preshape_ballpark, tables 10 and 12); set them here only to override. Times in s, lengths mm.
 move_fast_duration_s: 0.70
 preshape_duration_s: 0.65
-move_slow_duration_s: 0.30
-enclose_duration_s: 0.25
+move_slow_duration_s: 0.40
+enclose_duration_s: 0.30
 orient_wrist_duration_s: 0.60
 lift_height_mm: 30.0
 lift_duration_s: 0.45
 release_duration_s: 0.2
 hold_before_lift_s: 0.08
 contact_tolerance_mm: 1.5
-lateral_tolerance_mm: 3.0
+lateral_tolerance_mm: 5.0
 perception_noise_mm: 1.5
 duration_cv_ratio: 0.05

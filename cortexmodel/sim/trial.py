@@ -38,7 +38,7 @@ from cortexmodel.modules import build_network
 from cortexmodel.sim.params import TrialParams, load_trial_params
 from cortexmodel.sim.plan import TrialPlan, build_plan
 from cortexmodel.sim.result import EVENT_NAMES, TrialResult, summarise
-from cortexmodel.sim.world import MinJerkProgram, World, lift_bump
+from cortexmodel.sim.world import MinJerkProgram, QuinticProgram, World, lift_bump, tail_boundary
 
 _RECORDED_INTERNALS = (("FEF", "selector_progress"), ("MI", "preshape"), ("MI", "enclose"),
                        ("MI", "hold"), ("MI", "tactile_channel"),
@@ -150,12 +150,19 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     rest_obj = sc.dowel_centre_mm.copy()
     obj = rest_obj.copy()
     whole_hand = plan.whole_hand_vf.as_array()
-    fast = MinJerkProgram(wrist, plan.fast_wrist_mm + offset, t_fast)
-    slow_goal = plan.slow_wrist_mm + offset
+    fast_goal, slow_goal = plan.fast_wrist_mm + offset, plan.slow_wrist_mm + offset
+    # Move_fast hands over to Move_slow at the ballpark without stopping (section IV.5: the
+    # ballpark is reached at peak deceleration, "where a break in the velocity profile occurs")
+    tail = slow_goal - fast_goal
+    v_h, a_h = tail_boundary(float(np.linalg.norm(tail)), t_slow)
+    u = tail / max(float(np.linalg.norm(tail)), 1e-9)
+    fast = QuinticProgram(wrist, fast_goal, t_fast, v1=v_h * u, a1=a_h * u)
+    slow = QuinticProgram(fast_goal, slow_goal, t_slow, v0=v_h * u, a0=a_h * u)
     pre = MinJerkProgram(vf, plan.preshape_vf.as_array(), t_pre)
     orient = MinJerkProgram([0.0], [1.0], params.orient_wrist_duration_s)
     twist = MinJerkProgram([0.0], [1.0], t_pre)
-    slow = enc = lift = release = None
+    enc = lift = release = None
+    transport_end = None
     lift_base = None
     held_s = 0.0
     attached = stopped = False
@@ -190,11 +197,11 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         world.t_s = t
         world.contact_level = 0.5 * (c1 + c2)
         base = wrist if lift_base is None else wrist - np.array([0.0, 0.0, lift_base[1]])
-        world.wrist_error_mm = (float(np.linalg.norm(wrist - fast.goal)) if slow is None
+        world.wrist_error_mm = (float(np.linalg.norm(wrist - fast.goal)) if not fast.done
                                 else _segment_distance(base, fast.goal, slow_goal))
         world.orientation_error_rad = float(np.arccos(np.clip(np.dot(axes[:, 2], n_final),
                                                               -1, 1)))
-        world.preshaped = world.preshaped or pre.done
+        world.preshaped = world.preshaped or pre.remaining() <= params.preshape_tolerance_ratio
         net.step(world)
 
         spinal, mi = mods["spinal"].parts, mods["MI"].drives
@@ -207,7 +214,6 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
             events["selector_converged"] = t
         if enc is None and mi["enclose"] > 0.5:
             enc = MinJerkProgram(vf, plan.enclose_vf.as_array(), t_enc)
-            slow = MinJerkProgram(wrist, slow_goal, t_slow)
             events["enclose_onset"] = t
 
         # arm: Move_fast, then Move_slow until contact, then the lift
@@ -215,14 +221,21 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         held_s = held_s + dt if (both and hold > 0.5) else 0.0
         attached = both and hold > 0.5
         act = dict.fromkeys(_SCHEMAS, 0.0)
-        if slow is None:
+        stopped = stopped or c1 or c2  # the first contact stops the transport (section V.5)
+        if stopped and transport_end is None:
+            transport_end = t
+        if not fast.done and not stopped:
+            before = fast.tau
             wrist = wrist + fast.advance(arm, dt)
-            act["move_fast"] = arm * (not fast.done)
+            act["move_fast"] = arm
             if fast.started and events["reach_onset"] is None:
                 events["reach_onset"] = t
-        elif not stopped:
-            stopped = c1 or c2  # the first contact stops the transport (section V.5)
-            wrist = wrist + (0.0 if stopped else slow.advance(arm, dt))
+            if fast.done:  # Move_slow takes over within the same step
+                transport_end = t + dt
+                spare = before + arm * dt / fast.duration_s - 1.0
+                wrist = wrist + slow.advance(arm, spare * fast.duration_s / max(arm, 1e-12))
+        elif fast.done and not stopped and lift is None:
+            wrist = wrist + slow.advance(arm, dt)
             act["move_slow"] = arm * (not slow.done)
         elif lift is None and held_s >= params.hold_before_lift_s:
             lift = MinJerkProgram([0.0], [1.0], params.lift_duration_s)

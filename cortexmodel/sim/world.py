@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cortexmodel.body import minimum_jerk_profile
+from cortexmodel.body import minimum_jerk_profile, quintic
 
 
 @dataclass
@@ -75,6 +75,10 @@ class MinJerkProgram:
         self.tau = min(1.0, self.tau + max(drive, 0.0) * dt_s / self.duration_s)
         return self.position() - before
 
+    def remaining(self) -> float:
+        """Fraction of the path still to go, ``1 - s(tau)`` (s the minimum-jerk profile)."""
+        return 1.0 - float(minimum_jerk_profile(np.array(self.tau))[0])
+
     @property
     def done(self) -> bool:
         return self.tau >= 1.0
@@ -82,6 +86,40 @@ class MinJerkProgram:
     @property
     def started(self) -> bool:
         return self.tau > 0.0
+
+
+class QuinticProgram(MinJerkProgram):
+    """A minimum-jerk program with given end velocities and accelerations (section V.6).
+
+    The path is the quintic of :func:`cortexmodel.body.quintic` from ``(start, v0, a0)`` to
+    ``(goal, v1, a1)`` over ``duration_s`` (velocities in mm/s, accelerations in mm/s^2 at
+    drive 1); its normalised time advances like :class:`MinJerkProgram`'s. Move_fast ends with
+    the velocity that Move_slow starts with, so the transport hands over without stopping.
+    """
+
+    def __init__(self, start, goal, duration_s, v0=None, a0=None, v1=None, a1=None) -> None:
+        super().__init__(start, goal, duration_s)
+        zero = np.zeros_like(self.start)
+        self.boundary = tuple(zero if x is None else np.asarray(x, dtype=float)
+                              for x in (v0, a0, v1, a1))
+
+    def state(self, tau: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Position (mm), velocity (mm/s) and acceleration (mm/s^2) at drive 1."""
+        v0, a0, v1, a1 = self.boundary
+        t = np.array([(self.tau if tau is None else tau) * self.duration_s])
+        pos, vel, acc = quintic(self.start, v0, a0, self.goal, v1, a1, self.duration_s, t)
+        return pos[0], vel[0], acc[0]
+
+    def position(self) -> np.ndarray:
+        return self.state()[0]
+
+
+def tail_boundary(distance_mm: float, duration_s: float) -> tuple[float, float]:
+    """Speed (mm/s) and acceleration (mm/s^2) that start a tail of ``distance_mm`` over
+    ``duration_s`` which decelerates monotonically to rest: the cubic ``v(t) = v0 (1 - t/T)^2``
+    (the quintic with these end conditions), ``v0 = 3 d / T``, ``a0 = -2 v0 / T``."""
+    v0 = 3.0 * distance_mm / duration_s
+    return v0, -2.0 * v0 / duration_s
 
 
 def lift_bump(tau: float) -> float:
