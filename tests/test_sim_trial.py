@@ -148,3 +148,46 @@ def test_all_32_conditions_succeed():
         assert result.outcome["success"], (condition.key, result.outcome)
         assert [n for n, _ in result.events_in_order()] == list(EVENT_NAMES), condition.key
         assert result.summary["joint_limit_excess_rad"] < 0.06, condition.key
+
+
+def test_transport_is_one_bell_that_hands_over_without_stopping(intact):
+    """Move_fast ends with the velocity Move_slow starts with: the wrist speed has a single
+    maximum between reach onset and contact and falls below 5 % of it (the offset threshold of
+    the chapter IV analysis) only when a pad touches the dowel, after the handover."""
+    speed = intact.series["wrist_speed_mm_s"]
+    onset, contact = (_at(intact, intact.events[k]) for k in ("reach_onset", "contact"))
+    k_end = _at(intact, intact.summary["transport_end_s"])
+    assert onset < k_end < contact
+    peak = onset + int(np.argmax(speed[onset:contact]))
+    rising = speed[onset + 1:peak + 1] - speed[onset:peak]
+    assert np.all(rising >= -1e-6)
+    # the first pad contact stops the transport, shortly before both pads touch
+    k_stop = peak + int(np.flatnonzero(speed[peak:] < 0.05 * speed[peak])[0])
+    assert k_end < k_stop <= contact and (contact - k_stop) / intact.sampling_hz < 0.1
+    # at the handover the wrist still moves: a tail of at least 3 (delta1 + delta2) / T_slow
+    assert speed[k_end] > 0.1 * speed[peak]
+
+
+def test_deficit_measures_of_an_intact_trial(intact):
+    s, o, ev = intact.summary, intact.outcome, intact.events
+    assert set(SUMMARY_KEYS) <= set(s) and set(OUTCOME_KEYS) <= set(o)
+    assert o["opposition"] == "pad" and not o["withdrew"] and o["released"]
+    assert s["contacts_before_preshape"] == 0 and isinstance(s["contacts_before_preshape"], int)
+    assert s["orientation_error_at_contact_rad"] < intact_orientation_tolerance()
+    assert s["reach_latency_s"] == pytest.approx(ev["reach_onset"] - ev["grasp_command"])
+    assert ev["reach_onset"] < s["preshape_complete_s"] < ev["contact"]
+    json.dumps(intact.to_json())  # JSON-serialisable
+
+
+def intact_orientation_tolerance():
+    return load_circuit().area("APA").parameters["orientation_tolerance_rad"]
+
+
+def test_area7_and_fef_lesions_give_no_grasp_command_and_no_reach():
+    circuit = load_circuit()
+    no7 = run_trial("R-4-45-MS", circuit=lesion(circuit, "area7"), seed=0)
+    assert no7.events["grasp_command"] is None and no7.events["reach_onset"] is None
+    nofef = run_trial("R-4-45-MS", circuit=lesion(circuit, "FEF"), seed=0)
+    assert nofef.events["grasp_command"] is not None
+    assert nofef.events["reach_onset"] is None and nofef.summary["reach_latency_s"] is None
+    assert nofef.outcome["opposition"] is None

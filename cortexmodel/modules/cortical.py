@@ -146,19 +146,20 @@ class EncloseInhibitor(AreaModule):
 
     ``inhibition = 1 - [grasp in progress] [located] [oriented] [preshaped]`` where located
     needs PM's report (> 0.5) and the wrist within ``location_tolerance_mm`` of its goal,
-    oriented needs APA's orientation command (> 0.5) and the planes within
-    ``orientation_tolerance_rad``, and preshaped needs kinesthetic VF state from SI (> 0.5)
-    showing the fingers at VF_p ("when the hand is postured correctly at (VF1_p, VF2_p) and the
-    wrist transported to a general ballpark location", section V.5). When the grasp command
-    ends, inhibition returns and the tactile loop lets go (release).
+    oriented needs APA's Enclose orientation block below one half (APA reports the grasping
+    plane within its tolerance of the object plane), and preshaped needs kinesthetic VF state
+    from SI (> 0.5) showing the fingers at VF_p ("when the hand is postured correctly at
+    (VF1_p, VF2_p) and the wrist transported to a general ballpark location", section V.5).
+    When the grasp command ends, inhibition returns and the tactile loop lets go (release).
     """
 
     def targets(self, inputs, world):
         grasp = clip01(inputs.signal("vf_requirements")) > 0.5
         located = (inputs.signal("wrist_location_peripersonal") > 0.5
                    and world.wrist_error_mm <= self.params["location_tolerance_mm"])
-        oriented = (inputs.signal("orientation_command") > 0.5
-                    and world.orientation_error_rad <= self.params["orientation_tolerance_rad"])
+        # oriented as APA reports it: its Orient Wrist block has lifted (a silent APA reports
+        # no misalignment, so Enclose is no longer held back for the orientation)
+        oriented = inputs.signal("enclose_orientation_block") < 0.5
         preshaped = inputs.signal("vf_state_kinesthetic") > 0.5 and world.preshaped
         return {"enclose_inhibition": 1.0 - float(grasp and located and oriented and preshaped)}
 

@@ -80,6 +80,7 @@ class TrialParams(Description):
     lift_duration_s: float = pydantic.Field(0.45, gt=0)
     release_duration_s: float = pydantic.Field(0.2, gt=0)
     preshape_tolerance_ratio: float = pydantic.Field(0.02, ge=0, lt=1)
+    withdrawal_mm: float = pydantic.Field(10.0, gt=0)
     hold_before_lift_s: float = pydantic.Field(0.08, ge=0)
     contact_tolerance_mm: float = pydantic.Field(1.5, gt=0)
     lateral_tolerance_mm: float = pydantic.Field(3.0, ge=0)

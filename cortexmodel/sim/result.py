@@ -7,6 +7,18 @@ The JSON document (``TrialResult.to_json``) has the keys ``outcome`` (``success`
 ``summary`` (``movement_time_s``, ``peak_aperture_mm``, ``peak_aperture_time_pct``,
 ``peak_speed_time_pct``), plus the condition, the seed and the lesions.
 
+Per-trial deficit measures for the lesion studies (issue 7): ``outcome.opposition`` is
+``"pad"``, ``"palm"`` or null (no two-pad contact); ``outcome.released`` (the fingers let the
+object go at the end); ``outcome.enclose_error``; ``outcome.withdrew`` (after the first pad
+contact and before any lift the wrist moved more than ``TrialParams.withdrawal_mm`` away from
+the object); ``summary.transport_end_s`` (Move_fast reached its ballpark, or the first contact
+stopped the transport earlier; null if the reach never started);
+``summary.preshape_complete_s`` (the fingers within ``preshape_tolerance_ratio`` of VF_p);
+``summary.contacts_before_preshape`` (int: pad-contact onsets before that);
+``summary.orientation_error_at_contact_rad`` (angle between the grasping plane's normal and
+the object plane's normal at the first pad contact); ``summary.reach_latency_s`` (grasp
+command, as it reaches area 5, to reach onset). Null when the event did not happen.
+
 Summary measures (chapter IV section 4): movement time from reach onset to contact; the peak
 aperture (thumb-index marker distance; the largest interior local maximum between them, so
 that a relaxed hand's closing at the start is not taken for the peak) and its time in % of the
@@ -28,9 +40,12 @@ from cortexmodel.io import atomic_write, write_json_atomic
 #: Event names, in the order a successful trial produces them.
 EVENT_NAMES = ("grasp_command", "selector_converged", "reach_onset", "peak_aperture",
                "enclose_onset", "contact", "lift")
-OUTCOME_KEYS = ("success", "opposition", "premature_contact", "collision", "released")
+OUTCOME_KEYS = ("success", "opposition", "premature_contact", "collision", "released",
+                "enclose_error", "withdrew")
 SUMMARY_KEYS = ("movement_time_s", "peak_aperture_mm", "peak_aperture_time_pct",
-                "peak_speed_time_pct")
+                "peak_speed_time_pct", "transport_end_s", "preshape_complete_s",
+                "contacts_before_preshape", "orientation_error_at_contact_rad",
+                "reach_latency_s")
 
 
 @dataclass
@@ -119,7 +134,7 @@ class TrialResult:
 def _num(v):
     if v is None:
         return None
-    if isinstance(v, bool | str):
+    if isinstance(v, bool | str | int):
         return v
     f = float(v)
     return None if math.isnan(f) else f

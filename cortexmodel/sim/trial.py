@@ -162,7 +162,10 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     orient = MinJerkProgram([0.0], [1.0], params.orient_wrist_duration_s)
     twist = MinJerkProgram([0.0], [1.0], t_pre)
     enc = lift = release = None
-    transport_end = None
+    transport_end = preshape_complete = orientation_at_contact = first_touch = None
+    contacts_before_preshape = 0
+    was_touching = False
+    wrist_to_object: list[float] = []
     lift_base = None
     held_s = 0.0
     attached = stopped = False
@@ -192,6 +195,10 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         both = c1 and c2
         if (c1 or c2) and enc is None:
             premature = True
+        touching = c1 or c2
+        if touching and not was_touching and not world.preshaped:
+            contacts_before_preshape += 1
+        was_touching = touching
         if both and events["contact"] is None:
             events["contact"] = t
         world.t_s = t
@@ -202,13 +209,20 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         world.orientation_error_rad = float(np.arccos(np.clip(np.dot(axes[:, 2], n_final),
                                                               -1, 1)))
         world.preshaped = world.preshaped or pre.remaining() <= params.preshape_tolerance_ratio
+        if world.preshaped and preshape_complete is None:
+            preshape_complete = t
+        if touching and orientation_at_contact is None:
+            orientation_at_contact, first_touch = world.orientation_error_rad, t
+        wrist_to_object.append(float(np.linalg.norm(wrist - obj)))
         net.step(world)
 
         spinal, mi = mods["spinal"].parts, mods["MI"].drives
         arm, fingers = spinal["arm_drive"], spinal["finger_corticospinal"]
         synergy = spinal["whole_hand_synergy"]
         orient_cmd = net.edge_signal("APA", "MI", "orientation_command")
-        if events["grasp_command"] is None and mods["area7"].output["grasp_command"] > 0.5:
+        # the grasp command as it reaches area 5 (a lesioned area 7 sends none)
+        if (events["grasp_command"] is None
+                and net.edge_signal("area7", "area5", "grasp_command") > 0.5):
             events["grasp_command"] = t
         if events["selector_converged"] is None and mods["FEF"].progress >= 1.0:
             events["selector_converged"] = t
@@ -300,7 +314,11 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         n=n, dt=dt, wrist=rec_w, axes=rec_h, vf=rec_vf, obj=rec_obj, series=series,
         area_keys=area_keys, area_rec=area_rec, internal_rec=internal_rec, events=events,
         enclose_error=enclose_error, premature=premature, collision=collision,
-        fractionation=fractionation, release=release, attached_end=attached))
+        fractionation=fractionation, release=release, attached_end=attached,
+        transport_end=transport_end, preshape_complete=preshape_complete,
+        contacts_before_preshape=contacts_before_preshape,
+        orientation_at_contact=orientation_at_contact, wrist_to_object=wrist_to_object,
+        first_touch=first_touch))
 
 
 def _arm_path(plan: TrialPlan, wrist, axes, s):
@@ -321,6 +339,17 @@ def _arm_path(plan: TrialPlan, wrist, axes, s):
         if b == 0.0 and excess <= 1e-9:
             break
     return best[1], best[2]
+
+
+def _withdrew(time_s, wrist_to_object_mm, first, lift, params: TrialParams) -> bool:
+    """Whether the hand withdrew from the object on contact: after the first pad contact, and
+    before any lift, the wrist moved more than ``withdrawal_mm`` further from the object."""
+    if first is None:
+        return False
+    d = np.asarray(wrist_to_object_mm)
+    k = round(float(first) / float(time_s[1] - time_s[0]))
+    end = len(d) if lift is None else round(float(lift) / float(time_s[1] - time_s[0]))
+    return bool(end > k and np.max(d[k:end]) - d[k] > params.withdrawal_mm)
 
 
 def _finish(plan: TrialPlan, circuit, seed, params, r) -> TrialResult:
@@ -351,16 +380,24 @@ def _finish(plan: TrialPlan, circuit, seed, params, r) -> TrialResult:
         events["peak_aperture"] = onset + summary["peak_aperture_time_pct"] / 100 * (
             contact - onset)
     frac = float(np.mean(r["fractionation"])) if r["fractionation"] else float("nan")
-    opposition = "pad" if frac >= 0.5 else "palm" if np.isfinite(frac) else None
+    opposition = (None if contact is None or not np.isfinite(frac)
+                  else "pad" if frac >= 0.5 else "palm")
     released = bool(r["release"] is not None and r["release"].tau >= 0.5
                     and not r["attached_end"])
     success = bool(contact is not None and events["lift"] is not None and opposition == "pad"
                    and not r["collision"] and not r["enclose_error"])
     outcome = {"success": success, "opposition": opposition,
                "premature_contact": bool(r["premature"]), "collision": bool(r["collision"]),
-               "released": released, "enclose_error": bool(r["enclose_error"])}
+               "released": released, "enclose_error": bool(r["enclose_error"]),
+               "withdrew": _withdrew(time_s, r["wrist_to_object"], r["first_touch"],
+                                     events["lift"], params)}
+    grasp = events["grasp_command"]
     summary.update(selected_r_mm=plan.r_d_mm, selected_phi_rad=plan.phi_d_rad,
-                   corticospinal_fraction=frac, joint_limit_excess_rad=excess)
+                   corticospinal_fraction=frac, joint_limit_excess_rad=excess,
+                   transport_end_s=r["transport_end"], preshape_complete_s=r["preshape_complete"],
+                   contacts_before_preshape=int(r["contacts_before_preshape"]),
+                   orientation_error_at_contact_rad=r["orientation_at_contact"],
+                   reach_latency_s=(None if grasp is None or onset is None else onset - grasp))
     notes = [] if excess <= 1e-6 else [f"arm path leaves a joint limit by {excess:.3f} rad"]
     return TrialResult(condition=plan.condition.key, seed=int(seed), time_s=time_s,
                        markers=markers, series=series, events=events, outcome=outcome,
