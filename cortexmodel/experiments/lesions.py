@@ -26,8 +26,9 @@ METRIC_DOCS = {
     "peak_aperture_mm": "peak thumb-index aperture (mm, mean)",
     "peak_aperture_sd_mm": "peak aperture standard deviation within a dowel length (mm, mean)",
     "aperture_scaling": "peak aperture increase per mm of dowel length, 40 to 80 mm (mm/mm)",
-    "premature_enclose": "Enclose started before the end of transport (fraction)",
-    "enclose_lead_s": "end of transport minus enclose onset (s, mean; > 0 is premature)",
+    "premature_enclose": "Enclose started before 80 % of the transport was done (fraction)",
+    "enclose_transport_fraction": "fraction of the transport done at enclose onset (mean)",
+    "enclose_lead_s": "end of transport minus enclose onset (s, mean; > 0: before the end)",
     "contacts_before_preshape": "contacts before the preshape was complete (mean count)",
     "orientation_error_rad": "grasping-plane to object-plane angle at first contact (rad, mean)",
     "grasp_command": "area 7 issued the grasp command (fraction)",
@@ -39,11 +40,21 @@ METRIC_DOCS = {
 }
 
 
+#: Enclose is premature when it starts before this fraction of the transport (reach onset to
+#: the end of Move_fast) is done: Enclose belongs to the final, slow approach (section V.5),
+#: and the intact circuit releases it at about 0.9 of the transport.
+PREMATURE_FRACTION = 0.8
+
+
 def trial_metrics(result) -> dict[str, Any]:
     """The per-trial deficit metrics of one :class:`~cortexmodel.sim.TrialResult` (flat)."""
     out, ev, sm = result.outcome, result.events, result.summary
     enclose, transport_end = ev.get("enclose_onset"), sm.get("transport_end_s")
+    onset = ev.get("reach_onset")
     lead = None if enclose is None or transport_end is None else transport_end - enclose
+    fraction = None
+    if None not in (enclose, transport_end, onset) and transport_end > onset:
+        fraction = (enclose - onset) / (transport_end - onset)
     opposition = out.get("opposition")
     return {
         "success": bool(out.get("success")),
@@ -52,7 +63,8 @@ def trial_metrics(result) -> dict[str, Any]:
         "palm_opposition": opposition == "palm",
         "dowel_mm": float(result.condition.split("-")[1]) * 10.0,
         "peak_aperture_mm": sm.get("peak_aperture_mm"),
-        "premature_enclose": bool(lead is not None and lead > 0.0),
+        "premature_enclose": bool(fraction is not None and fraction < PREMATURE_FRACTION),
+        "enclose_transport_fraction": fraction,
         "enclose_lead_s": lead,
         "contacts_before_preshape": sm.get("contacts_before_preshape"),
         "orientation_error_rad": sm.get("orientation_error_at_contact_rad"),
