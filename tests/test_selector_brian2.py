@@ -113,7 +113,7 @@ def test_thread_count_validation(monkeypatch):
 @pytest.mark.slow
 def test_cpp_standalone_openmp_equals_serial_and_numpy():
     """OpenMP only parallelises element-wise loops: bit-identical to serial, 1e-9 to numpy."""
-    problem = small_problem(batch=3, neighbourhood="eight")
+    problem = small_problem(batch=3)  # the serial binary is the one compiled above
     serial = run_brian2(problem, target="cpp_standalone", threads=0)
     parallel = run_brian2(problem, target="cpp_standalone", threads=2)
     assert serial.steps == parallel.steps
