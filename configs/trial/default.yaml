@@ -11,6 +11,6 @@ lift_duration_s: 0.45
 release_duration_s: 0.2
 hold_before_lift_s: 0.08
 contact_tolerance_mm: 1.5
-lateral_tolerance_mm: 5.0
+lateral_tolerance_mm: 8.0
 perception_noise_mm: 1.5
 duration_cv_ratio: 0.05

@@ -155,8 +155,11 @@ class EncloseInhibitor(AreaModule):
 
     def targets(self, inputs, world):
         grasp = clip01(inputs.signal("vf_requirements")) > 0.5
-        located = (inputs.signal("wrist_location_peripersonal") > 0.5
-                   and world.wrist_error_mm <= self.params["location_tolerance_mm"])
+        # a pad touching the object also reports the hand at it (the tactile input SMA gets
+        # from areas 1 and 2): a touch before the ballpark ends the transport, Enclose follows
+        touch = inputs.mean_signal("vf_state_tactile") > 0.25
+        located = touch or (inputs.signal("wrist_location_peripersonal") > 0.5
+                            and world.wrist_error_mm <= self.params["location_tolerance_mm"])
         # oriented as APA reports it: its Orient Wrist block has lifted (a silent APA reports
         # no misalignment, so Enclose is no longer held back for the orientation)
         oriented = inputs.signal("enclose_orientation_block") < 0.5

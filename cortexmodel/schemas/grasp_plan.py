@@ -226,3 +226,16 @@ def touching_vf(hand: HandModel, relaxed: VFConfig, n: int = 61) -> VFConfig:
     x = relaxed.as_array()
     dist = (vf[:, 3] - x[3]) ** 2 + ((vf[:, 2] - x[2]) / 50.0) ** 2
     return VFConfig.from_array(vf[np.argmin(np.where(ok, dist, np.inf))])
+
+
+def enclose_target_from_pose(hand: HandModel, wrist_mm: np.ndarray, axes: np.ndarray,
+                             centre_mm: np.ndarray, unit_v: np.ndarray, length_mm: float,
+                             delta2_mm: float) -> np.ndarray:
+    """Enclose target (VF state, (4,)) for the hand where it is: the thumb pad ``delta2_mm``
+    inside the +V end of the object, the index pad inside the -V end (section V.5), both
+    expressed in the current hand frame (origin ``wrist_mm``, columns of ``axes``) and projected
+    into the grasping plane. Used when the transport stopped short of (r_d, phi_d), e.g. at an
+    early touch, so the fixed target would close the pads beside the object."""
+    reach = max(length_mm / 2 - delta2_mm, 1.0)
+    local = [(axes.T @ (centre_mm + sign * reach * unit_v - wrist_mm))[:2] for sign in (1, -1)]
+    return _vf_from_pads(hand, local[0], local[1])

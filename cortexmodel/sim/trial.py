@@ -35,6 +35,7 @@ from cortexmodel.body.ik import discomfort, limit_excess, solve_arm
 from cortexmodel.body.rotations import rotation_exp, rotation_log
 from cortexmodel.circuit import load_circuit
 from cortexmodel.modules import build_network
+from cortexmodel.schemas.grasp_plan import enclose_target_from_pose
 from cortexmodel.sim.params import TrialParams, load_trial_params
 from cortexmodel.sim.plan import TrialPlan, build_plan
 from cortexmodel.sim.result import EVENT_NAMES, TrialResult, summarise
@@ -168,7 +169,7 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     wrist_to_object: list[float] = []
     lift_base = None
     held_s = 0.0
-    attached = stopped = False
+    attached = stopped = retargeted = False
     world = World(selector_converged_tau=float(plan.selection.converged_tau))
     events: dict[str, float | None] = dict.fromkeys(EVENT_NAMES)
     enclose_error = premature = collision = False
@@ -229,6 +230,13 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
         if enc is None and mi["enclose"] > 0.5:
             enc = MinJerkProgram(vf, plan.enclose_vf.as_array(), t_enc)
             events["enclose_onset"] = t
+        if enc is not None and stopped and not retargeted and events["contact"] is None:
+            # the transport stopped (first touch) short of its goal: Enclose re-aims the
+            # pads at the object's ends from where the hand is (section V.5)
+            goal = enclose_target_from_pose(plan.hand, wrist, axes, obj, pads.u,
+                                            sc.dowel_length_mm, params.contact_tolerance_mm)
+            enc.retarget(goal)
+            retargeted = True
 
         # arm: Move_fast, then Move_slow until contact, then the lift
         hold = mi["hold"]

@@ -75,6 +75,19 @@ class MinJerkProgram:
         self.tau = min(1.0, self.tau + max(drive, 0.0) * dt_s / self.duration_s)
         return self.position() - before
 
+    def retarget(self, goal: np.ndarray) -> None:
+        """Aim the rest of the program at ``goal`` without a jump: keep tau and move the start
+        so that the current position stays (``start' = (x - s goal') / (1 - s)``); the path
+        then runs from here to ``goal`` along the remaining minimum-jerk profile."""
+        s = float(minimum_jerk_profile(np.array(self.tau))[0])
+        x = self.position()
+        self.goal = np.array(goal, dtype=float)
+        if s < 0.95:
+            self.start = (x - s * self.goal) / (1.0 - s)
+        else:  # too little of the profile is left: a new short program from here
+            self.start, self.tau = x, 0.0
+            self.duration_s *= 0.3
+
     def remaining(self) -> float:
         """Fraction of the path still to go, ``1 - s(tau)`` (s the minimum-jerk profile)."""
         return 1.0 - float(minimum_jerk_profile(np.array(self.tau))[0])
