@@ -13,6 +13,7 @@ signals:
 parameters:
   time_constant_s: 0.03
   orientation_tolerance_rad: 0.15
+  visual_preshape_gain: 0.8
 lesion:
   deficit: "Temporary deficits in the visually guided orientation of the fingers [Moll and Kuypers 1977] (section VI.4)."
   literature: [periarcuate_APA]

@@ -14,6 +14,7 @@ parameters:
   time_constant_s: 0.02
   kinesthetic_loop_gain: 1.0
   tactile_loop_gain: 1.0
+  visual_feedforward_gain: 0.8
 lesion:
   deficit: "Pyramidal lesion: loss of fractionated finger movements and of the precision grip; whole-hand grasping, running and climbing survive through extrapyramidal paths [Lawrence and Kuypers 1968; Brinkman and Kuypers 1972]; removal of the index-thumb area permanently abolishes fine discriminating movements [Phillips 1966] (section VI.2)."
   literature: [pyramidal_tract_MI, motor_cortex_index_thumb_area]

@@ -127,13 +127,20 @@ class VirtualFingerGating(AreaModule):
 
 @register("opposition_space")
 class OppositionSpace(AreaModule):
-    """APA: the desired preshape from the desired wrist location and area 5's VF requirements
+    """APA: the desired preshape from the desired wrist location and the VF requirements
     (sections VI.4, VI.8); it commands Orient Wrist and blocks Enclose while the grasping plane
-    is more than ``orientation_tolerance_rad`` from the object plane."""
+    is more than ``orientation_tolerance_rad`` from the object plane.
+
+    The VF requirements come from area 5 or, through the visually selected approach (FEF's
+    desired wrist location, computed from area 7's object features), from vision at
+    ``visual_preshape_gain``: ``preshape = desired location * max(req, visual_preshape_gain)``.
+    Without area 5 the preshape therefore relies on vision alone (Jeannerod et al. 1984,
+    section VI.3); the trial adds its open-loop variability (``visual_preshape_noise_mm``).
+    """
 
     def targets(self, inputs, world):
-        preshape = clip01(inputs.signal("desired_wrist_location")) * clip01(
-            inputs.signal("vf_requirements"))
+        req = max(clip01(inputs.signal("vf_requirements")), self.params["visual_preshape_gain"])
+        preshape = clip01(inputs.signal("desired_wrist_location")) * req
         misaligned = float(world.orientation_error_rad > self.params["orientation_tolerance_rad"])
         return {"desired_preshape": preshape, "orientation_command": preshape,
                 "enclose_orientation_block": preshape * misaligned}
@@ -144,8 +151,9 @@ class EncloseInhibitor(AreaModule):
     """SMA: inhibits Enclose, through the tactile MI-SI channel, until the wrist is located and
     oriented (sections VI.5, VI.8).
 
-    ``inhibition = 1 - [grasp in progress] [located] [oriented] [preshaped]`` where located
-    needs PM's report (> 0.5) and the wrist within ``location_tolerance_mm`` of its goal,
+    ``inhibition = 1 - [grasp in progress] [located] [oriented] [preshaped]``: the grasp is in
+    progress while area 7's grasp command is on; located needs PM's report (> 0.5) and the
+    wrist within ``location_tolerance_mm`` of its goal, or a pad touching the object,
     oriented needs APA's Enclose orientation block below one half (APA reports the grasping
     plane within its tolerance of the object plane), and preshaped needs kinesthetic VF state
     from SI (> 0.5) showing the fingers at VF_p ("when the hand is postured correctly at
@@ -154,7 +162,7 @@ class EncloseInhibitor(AreaModule):
     """
 
     def targets(self, inputs, world):
-        grasp = clip01(inputs.signal("vf_requirements")) > 0.5
+        grasp = clip01(inputs.signal("grasp_command")) > 0.5  # area 7's grasp command
         # a pad touching the object also reports the hand at it (the tactile input SMA gets
         # from areas 1 and 2): a touch before the ballpark ends the transport, Enclose follows
         touch = inputs.mean_signal("vf_state_tactile") > 0.25
@@ -171,15 +179,20 @@ class EncloseInhibitor(AreaModule):
 class MotorCortex(AreaModule):
     """MI (with SI): virtual-to-real finger mapping and the two transcortical loops (VI.2, VI.8).
 
+    - desired preshape = the largest of APA's desired preshape and area 5's VF requirements
+      times PM's arm command (the direct area 5 -> MI projection, section VI.2: the VF mapping
+      reaches MI without APA's opposition space, so without APA the hand still preshapes but
+      is not oriented);
     - kinesthetic loop = ``kinesthetic_loop_gain * kinesthetic gate * kinesthetic feedback``;
+      the Preshape is driven by ``max(kinesthetic loop, visual_feedforward_gain)``: without
+      area 5's kinesthetic gating, an open-loop, visually guided command remains;
     - tactile channel = ``(1 - SMA inhibition) (1 - APA's block)``;
-    - Preshape drive = desired preshape * kinesthetic loop;
-    - Enclose drive = desired preshape * kinesthetic loop * tactile channel;
+    - Preshape drive = desired preshape * loop; Enclose drive = Preshape drive * channel;
     - hold (tactile following) = ``tactile_loop_gain * tactile gate * tactile feedback *
       tactile channel``.
 
     The command to the real fingers is the largest drive; which program it carries is recorded
-    as the module's internals and read by the finger schemas.
+    as the module's internals and read by the finger schemas (scaled by the MI -> spinal gain).
     """
 
     def __init__(self, spec, dt_s):
@@ -188,14 +201,16 @@ class MotorCortex(AreaModule):
 
     def targets(self, inputs, world):
         p = self.params
-        preshape = clip01(inputs.signal("desired_preshape"))
+        preshape = clip01(max(inputs.signal("desired_preshape"),
+                              inputs.signal("vf_requirements") * inputs.signal("arm_command")))
         kin_loop = clip01(p["kinesthetic_loop_gain"] * inputs.signal("kinesthetic_gate")
                           * clip01(inputs.signal("vf_state_kinesthetic")))
+        loop = max(kin_loop, p["visual_feedforward_gain"])
         channel = (clip01(1.0 - inputs.signal("enclose_inhibition"))
                    * clip01(1.0 - inputs.signal("enclose_orientation_block")))
         hold = clip01(p["tactile_loop_gain"] * inputs.signal("tactile_gate")
                       * clip01(inputs.signal("vf_state_tactile")) * channel)
-        self.drives = {"preshape": preshape * kin_loop, "enclose": preshape * kin_loop * channel,
+        self.drives = {"preshape": preshape * loop, "enclose": preshape * loop * channel,
                        "hold": hold, "tactile_channel": channel}
         command = max(self.drives["preshape"], self.drives["enclose"], hold)
         gates = clip01(inputs.signal("kinesthetic_gate") + inputs.signal("tactile_gate"))

@@ -76,24 +76,36 @@ class Spinal(AreaModule):
     The corticospinal route, once it has recruited the finger motoneurons (largest value so
     far, ``corticospinal_peak``), overrides the rubrospinal synergy:
     ``whole_hand_synergy = clip(2 (rubrospinal - corticospinal_peak) - 1)``: it shows only
-    when the rubrospinal drive exceeds the corticospinal by more than one half, so the brief
-    lead of the rubrospinal copy at movement onset does not move an intact hand (Lawrence and
+    when the rubrospinal drive exceeds the corticospinal by more than one half (Lawrence and
     Kuypers 1968: whole-hand grasping survives pyramidal lesions, fractionated movement does
-    not).
+    not). The synergy is undifferentiated: all fingers extend together during the transport
+    and flex together (``synergy_flexion`` -> 1) once a pad touches (tactile input from SI)
+    or PM reports the wrist located: the segmental grasp that the rubrospinal drive releases.
+
+    ``avoidance = clip(2 (tactile input - area 5's gates))``: cutaneous input that area 5 has
+    not gated into MI's loops (neither kinesthetic nor cutaneous gate open) triggers the
+    avoidance reaction, a withdrawal of the hand (Denny-Brown 1966, section VI.3). With
+    area 5 intact both inputs arrive at the same (light) gain and the gates cover any contact
+    during the grasp, so it stays 0.
     """
 
     def __init__(self, spec, dt_s):
         super().__init__(spec, dt_s)
         self.parts = {"finger_corticospinal": 0.0, "finger_rubrospinal": 0.0, "arm_drive": 0.0,
-                      "corticospinal_peak": 0.0, "whole_hand_synergy": 0.0}
+                      "corticospinal_peak": 0.0, "whole_hand_synergy": 0.0,
+                      "synergy_flexion": 0.0, "avoidance": 0.0}
         self._a = self._alpha
 
     def targets(self, inputs, world):
         cs = clip01(inputs.signal("motor_command_real_fingers"))
         rs = clip01(inputs.signal("rubrospinal_command"))
         arm = clip01(inputs.signal("arm_command") + 0.5 * inputs.signal("direction_signal"))
+        tactile = inputs.mean_signal("vf_state_tactile")
+        gates = inputs.signal("kinesthetic_gate") + inputs.signal("tactile_gate")
+        flex = float(tactile > 0.1 or inputs.signal("wrist_location_peripersonal") > 0.5)
         for name, value in (("finger_corticospinal", cs), ("finger_rubrospinal", rs),
-                            ("arm_drive", arm)):
+                            ("arm_drive", arm), ("synergy_flexion", flex),
+                            ("avoidance", clip01(2.0 * (tactile - gates)))):
             self.parts[name] += self._a * (value - self.parts[name])
         peak = max(self.parts["corticospinal_peak"], self.parts["finger_corticospinal"])
         self.parts["corticospinal_peak"] = peak

@@ -239,3 +239,32 @@ def enclose_target_from_pose(hand: HandModel, wrist_mm: np.ndarray, axes: np.nda
     reach = max(length_mm / 2 - delta2_mm, 1.0)
     local = [(axes.T @ (centre_mm + sign * reach * unit_v - wrist_mm))[:2] for sign in (1, -1)]
     return _vf_from_pads(hand, local[0], local[1])
+
+
+def widest_vf(hand: HandModel) -> VFConfig:
+    """The VF state of largest aperture inside both VF workspaces (grid of the pad-space
+    boxes, 14 x 15 x 14 x 37): the hand fully extended."""
+    b1, b2 = hand.pad_space.vf1, hand.pad_space.vf2
+    axes = [np.linspace(b1.length_mm.low, b1.length_mm.high, 14),
+            np.linspace(b1.angle_rad.low, b1.angle_rad.high, 15),
+            np.linspace(b2.length_mm.low, b2.length_mm.high, 14),
+            np.linspace(b2.angle_rad.low, b2.angle_rad.high, 37)]
+    vf = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 4)
+    ap = np.where(vf_valid(hand, vf), aperture_of(hand, vf), -1.0)
+    return VFConfig.from_array(vf[int(np.argmax(ap))])
+
+
+def synergy_open_vf(hand: HandModel, closed: VFConfig, aperture_mm: float) -> VFConfig:
+    """Open posture of the whole-hand synergy (section VI.7.3): on the straight VF-space line
+    from the closed whole-hand posture to the widest one (:func:`widest_vf`), the point whose
+    aperture is ``aperture_mm`` (bisection); all fingers extend together, so the opening does
+    not depend on the object."""
+    a, b = closed.as_array(), widest_vf(hand).as_array()
+    lo, hi = 0.0, 1.0
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if aperture_of(hand, a + mid * (b - a)) < aperture_mm:
+            lo = mid
+        else:
+            hi = mid
+    return VFConfig.from_array(a + hi * (b - a))

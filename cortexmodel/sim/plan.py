@@ -31,6 +31,7 @@ from cortexmodel.schemas.grasp_plan import (
     enclose_target,
     preshape_target,
     solve_desired_vf,
+    synergy_open_vf,
     touching_vf,
 )
 from cortexmodel.selector import SelectionResult, select_approach_vector
@@ -102,6 +103,8 @@ class TrialPlan:
     fast_wrist_mm: np.ndarray
     slow_wrist_mm: np.ndarray
     whole_hand_vf: VFConfig
+    synergy_open_vf: VFConfig
+    synergy_closed_vf: VFConfig
 
     @property
     def r_d_mm(self) -> float:
@@ -166,6 +169,7 @@ def _build_plan(key: str, params: TrialParams) -> TrialPlan:
                                clearance_mm=params.preshape_clearance_mm,
                                approach_centres_mm=seen[:, :2],
                                radius_mm=scene.dowel_diameter_mm / 2)
+    closed = touching_vf(hand, relaxed)
     return TrialPlan(
         condition=cond, scene=scene, body=body, hand=hand, selection=sel, grasp=grasp,
         frame=frame, desired_vf=d, preshape_vf=preshape,
@@ -173,7 +177,9 @@ def _build_plan(key: str, params: TrialParams) -> TrialPlan:
         start_wrist_mm=start.wrist_mm, start_axes=start.hand_axes,
         start_swivel_rad=float(sol0.swivel_rad), final_wrist_mm=wrist_d, final_axes=axes_d,
         final_swivel_rad=swivel_d, fast_wrist_mm=fast, slow_wrist_mm=slow,
-        whole_hand_vf=touching_vf(hand, relaxed))
+        whole_hand_vf=closed,
+        synergy_open_vf=synergy_open_vf(hand, closed, params.synergy_open_aperture_mm),
+        synergy_closed_vf=enclose_target(hand, grasp, length, length / 2))
 
 
 def build_plan(condition, params: TrialParams) -> TrialPlan:

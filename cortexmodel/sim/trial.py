@@ -89,7 +89,8 @@ def _segment_distance(p, a, b) -> float:
 
 
 class _Pads:
-    """Pad positions and contact with the dowel's end faces (table frame, mm)."""
+    """Pad positions and contact with the dowel: its end faces, or its body (the side of the
+    cylinder, which a whole-hand grasp closes on), table frame, mm."""
 
     def __init__(self, plan: TrialPlan, params: TrialParams):
         sc = plan.scene
@@ -107,13 +108,16 @@ class _Pads:
         return thumb, index
 
     def state(self, pad, centre, sign):
-        """(contact, inside): pad on its end face; pad inside the dowel's body."""
+        """(contact, inside): pad on its end face or on the dowel's side (within
+        ``contact_tolerance_mm`` outside, twice that inside the surface); pad inside the body."""
         d = pad - centre
         s = sign * float(np.dot(d, self.u))
         lateral = float(np.linalg.norm(d - np.dot(d, self.u) * self.u))
-        contact = (self.half - 3 * self.tol <= s <= self.half + self.tol) and lateral <= self.lat
-        inside = s < self.half - 3 * self.tol and lateral < self.radius
-        return contact, inside
+        end_face = (self.half - 3 * self.tol <= s <= self.half + self.tol) and lateral <= self.lat
+        along = -self.half < s < self.half - 3 * self.tol
+        side = along and self.radius - 2 * self.tol <= lateral <= self.radius + self.tol
+        inside = along and lateral < self.radius - 2 * self.tol
+        return end_face or side, inside
 
 
 def _orientation_path(h0: np.ndarray, hf: np.ndarray):
@@ -139,6 +143,14 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     rng = np.random.default_rng(seed)
     offset = np.append(rng.normal(0.0, params.perception_noise_mm, 2), 0.0)
     f = np.clip(1.0 + params.duration_cv_ratio * rng.standard_normal(4), 0.7, 1.3)
+    # open-loop (visual only) preshape error of the VF lengths, weighted by how little of the
+    # preshape is under kinesthetic gating (1 - largest kinesthetic gate on area 5 -> MI)
+    visual_error = params.visual_preshape_noise_mm * np.array(
+        [rng.standard_normal(), 0.0, rng.standard_normal(), 0.0])
+    kin_gate_max = 0.0
+    preshape_goal = plan.preshape_vf.as_array()
+    synergy_open, retreat = plan.synergy_open_vf.as_array(), None
+    synergy_closed = plan.synergy_closed_vf.as_array()
     t_fast, t_pre = params.move_fast_duration_s * f[0], params.preshape_duration_s * f[1]
     t_slow, t_enc = params.move_slow_duration_s * f[2], params.enclose_duration_s * f[3]
 
@@ -150,7 +162,6 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     vf = plan.start_vf.as_array()
     rest_obj = sc.dowel_centre_mm.copy()
     obj = rest_obj.copy()
-    whole_hand = plan.whole_hand_vf.as_array()
     fast_goal, slow_goal = plan.fast_wrist_mm + offset, plan.slow_wrist_mm + offset
     # Move_fast hands over to Move_slow at the ballpark without stopping (section IV.5: the
     # ballpark is reached at peak deceleration, "where a break in the velocity profile occurs")
@@ -184,6 +195,7 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
     area_rec = np.zeros((n, len(area_keys)))
     internal_rec = np.zeros((n, len(_RECORDED_INTERNALS)))
     mods = net.modules
+    mi_gain = net.edge_gain.get(("MI", "spinal"), 0.0)
 
     for i in range(n):
         t = i * dt
@@ -227,7 +239,12 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
             events["grasp_command"] = t
         if events["selector_converged"] is None and mods["FEF"].progress >= 1.0:
             events["selector_converged"] = t
-        if enc is None and mi["enclose"] > 0.5:
+        kin_gate_max = max(kin_gate_max, net.edge_signal("area5", "MI", "kinesthetic_gate"))
+        goal = preshape_goal + (1.0 - kin_gate_max) * visual_error
+        if enc is None and not np.allclose(goal, pre.goal):
+            pre.retarget(goal)
+        # MI's drives as they reach the spinal cord (a lesioned MI sends none)
+        if enc is None and mi_gain * mi["enclose"] > 0.5:
             enc = MinJerkProgram(vf, plan.enclose_vf.as_array(), t_enc)
             events["enclose_onset"] = t
         if enc is not None and stopped and not retargeted and events["contact"] is None:
@@ -239,14 +256,24 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
             retargeted = True
 
         # arm: Move_fast, then Move_slow until contact, then the lift
-        hold = mi["hold"]
+        # the grip: MI's tactile following, or the whole-hand synergy's flexion (grasp reflex)
+        grip = synergy * spinal["synergy_flexion"]
+        hold = max(mi_gain * mi["hold"], grip)
+        if retreat is None and spinal["avoidance"] > 0.5 and lift is None:
+            # avoidance reaction: the hand withdraws from the object (Denny-Brown 1966)
+            away = (wrist - obj) / max(float(np.linalg.norm(wrist - obj)), 1e-9)
+            retreat = MinJerkProgram(wrist, wrist + params.avoidance_retreat_mm * away,
+                                     params.avoidance_duration_s)
+            release = MinJerkProgram(vf, plan.preshape_vf.as_array(), params.release_duration_s)
         held_s = held_s + dt if (both and hold > 0.5) else 0.0
         attached = both and hold > 0.5
         act = dict.fromkeys(_SCHEMAS, 0.0)
         stopped = stopped or c1 or c2  # the first contact stops the transport (section V.5)
         if stopped and transport_end is None:
             transport_end = t
-        if not fast.done and not stopped:
+        if retreat is not None:
+            wrist = wrist + retreat.advance(max(arm, spinal["avoidance"]), dt)
+        elif not fast.done and not stopped:
             before = fast.tau
             wrist = wrist + fast.advance(arm, dt)
             act["move_fast"] = arm
@@ -291,15 +318,18 @@ def simulate(plan: TrialPlan, circuit, seed: int, params: TrialParams) -> TrialR
             act["enclose"] = fingers * (not enc.done) * (events["contact"] is None)
             if enc.done and events["contact"] is None:
                 enclose_error = True
-        twist.advance(fingers, dt)
-        dv = dv + dt / t_enc * synergy * (whole_hand - vf)
+        twist.advance(max(fingers, synergy), dt)  # the rubrospinal route also turns the wrist
+        flex = spinal["synergy_flexion"]
+        target = synergy_open + flex * (synergy_closed - synergy_open)
+        dv = dv + dt / t_enc * synergy * (target - vf)
         if release is None:
             if c1:
                 dv[:2] = 0.0
             if c2:
                 dv[2:] = 0.0
         vf = vf + dv
-        if enc is not None and events["contact"] is None:
+        closing = enc is not None or grip > 0.5  # Enclose, or the synergy's flexion
+        if closing and events["contact"] is None:
             fractionation.append(fingers / max(fingers + synergy, 1e-9))
 
         act["visual_perception"] = mods["visual"].output["visual_object_features"]
