@@ -44,7 +44,8 @@ from cortexmodel.sim.world import MinJerkProgram, QuinticProgram, World, lift_bu
 _RECORDED_INTERNALS = (("FEF", "selector_progress"), ("MI", "preshape"), ("MI", "enclose"),
                        ("MI", "hold"), ("MI", "tactile_channel"),
                        ("spinal", "finger_corticospinal"), ("spinal", "finger_rubrospinal"),
-                       ("spinal", "arm_drive"), ("spinal", "whole_hand_synergy"))
+                       ("spinal", "arm_drive"), ("spinal", "whole_hand_synergy"),
+                       ("spinal", "synergy_flexion"), ("spinal", "avoidance"))
 _SCHEMAS = ("visual_perception", "approach_vector_selector", "orient_trunk", "move_fast",
             "move_slow", "orient_wrist", "preshape", "enclose", "lift")
 
