@@ -90,15 +90,22 @@ def test_apa_lesion_reaches_and_touches_with_a_misoriented_hand():
     assert err > intact_r.summary["orientation_error_at_contact_rad"] + 0.15
 
 
-@pytest.mark.parametrize("area", ["SMA", "MI", "APA", "area5"])
-def test_half_lesions_lie_between(area, intact):
-    """A partial lesion weakens commands: never a deficit larger than the full lesion's."""
-    half, full = lesioned(area, 0.5), lesioned(area, 1.0)
-    for r in (half, full):
-        assert set(r.outcome) == set(intact.outcome)
-    if area == "SMA":
-        assert not half.outcome["released"] and half.events["enclose_onset"] >= full.events[
-            "enclose_onset"]
+def test_half_lesions_halve_what_reaches_the_targets(intact):
+    """Severity 0.5 scales the area's outgoing gains by 1/2: the signals it sends arrive at
+    half strength, and the deficits lie between intact and full lesion."""
+    mi = lesioned("MI", 0.5)
+    assert mi.series["internal_spinal_finger_corticospinal"].max() == pytest.approx(0.5, abs=0.02)
+    assert mi.series["internal_spinal_whole_hand_synergy"].max() < 0.1  # cs still overrides it
+    area5 = lesioned("area5", 0.5)
+    assert area5.series["gate_kinesthetic"].max() == pytest.approx(0.5, abs=0.02)
+    apa = lesioned("APA", 0.5)
+    assert apa.series["schema_orient_wrist"].max() == pytest.approx(0.5, abs=0.02)
+    sma = lesioned("SMA", 0.5)
+    assert sma.series["enclose_inhibition"].max() == pytest.approx(0.5, abs=0.02)
+    # half the inhibition: Enclose on time, but it no longer ends the tactile following
+    full = lesioned("SMA", 1.0)
+    assert full.events["enclose_onset"] < sma.events["enclose_onset"]
+    assert not sma.outcome["released"] and intact.outcome["released"]
 
 
 def test_side_of_the_dowel_is_a_contact_and_deeper_is_inside():
