@@ -24,7 +24,7 @@ def lesioned(area, severity=1.0, key=KEY, seed=0):
 
 
 def test_severity_zero_is_the_intact_trial(intact):
-    for area in ("SMA", "MI", "area5"):
+    for area in ("area7", "area5", "FEF", "APA", "SMA", "MI"):
         r = lesioned(area, 0.0)
         assert r.outcome == intact.outcome and r.events == intact.events
         np.testing.assert_array_equal(r.series["aperture_mm"], intact.series["aperture_mm"])

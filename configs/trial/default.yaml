@@ -14,3 +14,8 @@ contact_tolerance_mm: 1.5
 lateral_tolerance_mm: 8.0
 perception_noise_mm: 1.5
 duration_cv_ratio: 0.05
+# lesion-related behaviour of the body (docs/trial.md, "Lesions")
+visual_preshape_noise_mm: 6.0
+synergy_open_aperture_mm: 130.0
+avoidance_retreat_mm: 50.0
+avoidance_duration_s: 0.3
