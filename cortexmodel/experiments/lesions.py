@@ -135,7 +135,7 @@ def aggregate(rows: list[Mapping[str, Any]]) -> dict[str, float | None]:
         agg[key] = _mean(r[key] for r in rows)
     by_length: dict[float, list[float]] = {}
     for r in rows:
-        if r["peak_aperture_mm"] is not None and r["success"]:
+        if r["peak_aperture_mm"] is not None:  # the preshape peaks before contact, success or not
             by_length.setdefault(r["dowel_mm"], []).append(float(r["peak_aperture_mm"]))
     sds = [float(np.std(v, ddof=1)) for v in by_length.values() if len(v) >= 2]
     agg["peak_aperture_sd_mm"] = float(np.mean(sds)) if sds else None
@@ -376,7 +376,8 @@ def deficit_score(areas: Iterable[str], intact: Mapping, lesioned: Mapping) -> f
         for key in literature_keys(areas)
         for rule in FINDINGS.get(key, [])
     ]
-    scores = [s for s in scores if s is not None]
+    # a deficit is a loss: a lesion that does slightly better than intact (noise) scores 0
+    scores = [max(0.0, s) for s in scores if s is not None]
     return float(np.mean(scores)) if scores else 0.0
 
 

@@ -83,6 +83,7 @@ class RunSpec:
     lesions: tuple[tuple[str, float], ...] = ()
     parameters: tuple[tuple[str, float], ...] = ()
     label: str = ""
+    model: str = ""
 
     @property
     def key(self) -> str:
@@ -155,6 +156,24 @@ def resolve_run(name: str) -> Callable[[RunSpec], Mapping[str, Any]]:
     return fn
 
 
+def model_fingerprint() -> str:
+    """A hash of what the shipped model is made of: the package version and its data files
+    (areas, trial, selector, hand and body parameters). It is part of every run's key, so a
+    sweep resumed after the model's data changed runs again instead of reusing stale results.
+    (Code changes are covered only through the version number.)"""
+    from cortexmodel import __version__
+    from cortexmodel.paths import AREAS_DIR, CONFIGS_DIR
+
+    digest = hashlib.sha256(__version__.encode())
+    files = sorted(AREAS_DIR.glob("*.yaml"))
+    for sub in ("trial", "selector", "hands", "body"):
+        files += sorted((CONFIGS_DIR / sub).glob("*.yaml"))
+    for path in files:
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:12]
+
+
 def plan_runs(config: SweepConfig) -> list[RunSpec]:
     """Every run of the grid, in a stable order. Intact runs are not repeated per severity.
 
@@ -173,6 +192,7 @@ def plan_runs(config: SweepConfig) -> list[RunSpec]:
         for values in itertools.product(*(config.parameters[n] for n in names))
     ]
     runs = []
+    model = model_fingerprint()
     for key in config.conditions:
         for trial in range(config.trials_per_condition):
             seed = int(
@@ -180,7 +200,7 @@ def plan_runs(config: SweepConfig) -> list[RunSpec]:
             )
             for label, lesion_set in sets:
                 for params in grids:
-                    runs.append(RunSpec(key, trial, seed, lesion_set, params, label))
+                    runs.append(RunSpec(key, trial, seed, lesion_set, params, label, model))
     return runs
 
 
