@@ -6,12 +6,12 @@ from pathlib import Path
 
 from cortexmodel.experiments.sweep import SweepConfig, lesion_sets, plan_runs
 
-TRACES = (
-    ("aperture_mm", "aperture (mm)"),
-    ("gate_kinesthetic", "kinesthetic gate (area 5 -> MI)"),
-    ("gate_tactile", "cutaneous gate (area 5 -> MI)"),
-    ("enclose_inhibition", "Enclose inhibition (SMA -> MI)"),
-    ("schema_enclose", "Enclose schema"),
+TRACES = (  # series, panel title, y label
+    ("aperture_mm", "Grip aperture (thumb-index markers)", "mm"),
+    ("gate_kinesthetic", "Kinesthetic gate, area 5 -> MI", "0-1"),
+    ("gate_tactile", "Cutaneous gate, area 5 -> MI", "0-1"),
+    ("enclose_inhibition", "Enclose inhibition, SMA -> MI", "0-1"),
+    ("schema_enclose", "Enclose schema activation", "0-1"),
 )
 
 
@@ -38,15 +38,16 @@ def trace_figures(config: SweepConfig, out_dir: Path) -> list[Path]:
         for area in areas:
             circuit = lesion(circuit, area, severity)
         lesioned = run_trial(first.condition, circuit=circuit, seed=first.seed)
-        fig, axes = plt.subplots(len(TRACES), 1, figsize=(9, 9), sharex=True)
-        for ax, (name, title) in zip(axes, TRACES, strict=True):
+        fig, axes = plt.subplots(len(TRACES), 1, figsize=(9, 10), sharex=True)
+        for ax, (name, title, unit) in zip(axes, TRACES, strict=True):
             for result, colour, tag in (
                 (intact, "#333333", "intact"),
                 (lesioned, "#c0392b", f"{label} lesioned"),
             ):
                 if name in result.series:
                     ax.plot(result.time_s, result.series[name], color=colour, lw=1.8, label=tag)
-            ax.set_ylabel(title, fontsize=9)
+            ax.set_title(title, fontsize=10, loc="left")
+            ax.set_ylabel(unit)
             ax.grid(alpha=0.3)
         axes[0].legend(loc="upper right", fontsize=9)
         axes[-1].set_xlabel("time (s)")
