@@ -7,12 +7,17 @@ the others as predictions"):
    conditions of tables 6 and 8-13, one per orientation and reach direction. The other six
    (and all 24 conditions without a table) are not used.
 2. Free parameters: the Move_fast and Preshape durations (when the aperture peaks) and the
-   preshape clearance (how wide it opens), on a small grid (below).
+   preshape clearance (how wide it opens), on a small grid (below). Only grid points where
+   the Preshape is no longer than Move_fast are admissible: "the Preshape Schema performs a
+   ballistic movement from (VF1_c, VF2_c) to (VF1_p, VF2_p) during the Move_fast Arm Schema"
+   (section V.3).
 3. Loss: for every cell of tables 6 and 8-13 of the calibration conditions, the squared
-   difference in units of the subject's sd, d = (model mean - subject mean) / subject sd;
-   each table's cells are averaged first and the tables then weighted equally, so no table can
-   be fitted while the others drift.
-4. The grid point with the least loss wins. Its table goes to
+   difference in units of the subject's sd, d = (model mean - subject mean) / subject sd,
+   averaged over each table's cells.
+4. Selection: each table ranks the grid points by its loss, and the point with the best mean
+   rank over the seven tables wins (ties: the smaller summed loss). Ranks weight the tables
+   equally whatever their scale, so a table the parameters cannot move (a large, noisy loss)
+   cannot outvote the others, and no table can be fitted while the others drift. Its table goes to
    ``tools/calibrate_waterloo_table.md``; ``--write`` stores the winner in
    ``configs/waterloo.yaml`` (``trial_parameters`` and ``calibration_conditions``).
 
@@ -75,7 +80,12 @@ def main() -> int:
     base = load_experiment(ROOT / "configs" / "waterloo.yaml")
     names = list(GRID)
     rows = []
-    combos = list(itertools.product(*GRID.values()))
+    combos = [
+        c
+        for c in itertools.product(*GRID.values())
+        if dict(zip(names, c, strict=True))["preshape_duration_s"]
+        <= dict(zip(names, c, strict=True))["move_fast_duration_s"]
+    ]
     for n, values in enumerate(combos, 1):
         params = dict(zip(names, values, strict=True))
         data = base.model_dump()
@@ -88,29 +98,36 @@ def main() -> int:
         total, tables = loss(out["summary"])
         rows.append((total, params, tables))
         print(f"[{n}/{len(combos)}] {params} loss {total:.2f}", file=sys.stderr, flush=True)
-    rows.sort(key=lambda r: r[0])
     tables = list(rows[0][2])
+    ranks = {t: np.argsort(np.argsort([r[2][t] for r in rows])) + 1 for t in tables}
+    rows = [(float(np.mean([ranks[t][i] for t in tables])), *row) for i, row in enumerate(rows)]
+    rows.sort(key=lambda r: (r[0], r[1]))
     lines = [
         "# Calibration of the trial parameters (tools/calibrate_waterloo.py)",
         "",
         f"Calibration conditions: {', '.join(CALIBRATION)}; {args.trials} trials each, seed "
-        f"{base.seed}. Loss: mean over tables of the mean squared d (subject sd units).",
+        f"{base.seed}. Per table: the mean squared d (subject sd units) of its cells. "
+        "Selection: the best mean rank over the tables (ties: the smaller summed loss).",
         "",
-        "| rank | " + " | ".join(names) + " | loss | " + " | ".join(tables) + " |",
-        "|---" * (len(names) + len(tables) + 2) + "|",
+        "| place | "
+        + " | ".join(names)
+        + " | mean rank | summed loss | "
+        + " | ".join(tables)
+        + " |",
+        "|---" * (len(names) + len(tables) + 3) + "|",
     ]
-    for rank, (total, params, per) in enumerate(rows, 1):
+    for place, (mean_rank, total, params, per) in enumerate(rows, 1):
         lines.append(
-            f"| {rank} | "
+            f"| {place} | "
             + " | ".join(f"{params[k]:g}" for k in names)
-            + f" | {total:.2f} | "
+            + f" | {mean_rank:.1f} | {total:.2f} | "
             + " | ".join(f"{per[t]:.1f}" for t in tables)
             + " |"
         )
     table_path = ROOT / "tools" / "calibrate_waterloo_table.md"
     table_path.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    best = rows[0][1]
-    print(f"best: {best} (loss {rows[0][0]:.2f}); table: {table_path}")
+    best = rows[0][2]
+    print(f"best: {best} (mean rank {rows[0][0]:.1f}, loss {rows[0][1]:.2f}); table: {table_path}")
     if args.write:
         import yaml
 
