@@ -140,3 +140,44 @@ def test_unreachable_scheduler_is_a_clean_error(tmp_path):
             scheduler_timeout_s=1.0,
             progress=False,
         )
+
+
+def test_cli_sweep_and_validate(tmp_path):
+    path = sweep_file(tmp_path, conditions=["R-4-45-MS"], trials_per_condition=1)
+    env = dict(os.environ)
+    proc = subprocess.run(
+        [sys.executable, "-m", "cortexmodel.cli", "validate", str(path)],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert proc.returncode == 0 and "sweep 'toy'" in proc.stdout, proc.stderr
+    out = tmp_path / "cli"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "cortexmodel.cli",
+            "sweep",
+            str(path),
+            "--out",
+            str(out),
+            "--jobs",
+            "2",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert len(read_rows(out / "summary.csv")) == len(plan_runs(load_sweep(path)))
+    bad = sweep_file(tmp_path, severities=[2.0])
+    proc = subprocess.run(
+        [sys.executable, "-m", "cortexmodel.cli", "validate", str(bad)],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert (
+        proc.returncode == 2 and "severities[0]" in proc.stderr and "Traceback" not in proc.stderr
+    )

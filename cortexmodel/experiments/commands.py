@@ -60,6 +60,19 @@ def register(subparsers) -> None:
 
     if not any(claims is is_experiment_config for claims, _ in EXTRA_VALIDATORS):
         EXTRA_VALIDATORS.append((is_experiment_config, _validate_config))
+        EXTRA_VALIDATORS.append((_is_sweep_config, _validate_sweep))
+
+
+def _is_sweep_config(data: object) -> bool:
+    return isinstance(data, dict) and "conditions" in data and "factors" not in data \
+        and "id" not in data
+
+
+def _validate_sweep(path: Path) -> str:
+    from cortexmodel.experiments.sweep import load_sweep, plan_runs
+
+    config = load_sweep(path)
+    return f"{path}: ok (sweep {config.name!r}, {len(plan_runs(config))} runs)"
 
 
 def _validate_config(path: Path) -> str:
