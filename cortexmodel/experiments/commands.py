@@ -130,7 +130,9 @@ def _lesion(args) -> int:
     lesion_sets(config)  # resolves every AREA now, with a named error
     doc = run_lesion_study(config, args.out, jobs=args.jobs, figures=not args.no_figures)
     for name, entry in doc["lesions"].items():
-        marks = ", ".join(("yes" if f["reproduced"] else "no") for f in entry["findings"]) or "-"
+        marks = ", ".join(
+            "yes" if f["reproduced"] else ("no" if f["testable"] else "not testable")
+            for f in entry["findings"]) or "-"
         print(f"lesion {name}: findings reproduced: {marks}", file=sys.stderr)
     print(
         f"lesion: wrote {args.out}/report.md, lesions.json, metrics and findings tables",
