@@ -203,35 +203,41 @@ def _area5_preshape(i, lsn):
 #: Literature key -> rule. Thresholds: a fraction changes by at least 0.5 (half the trials),
 #: an angle by at least 0.15 rad (the APA's own orientation tolerance), aperture scaling
 #: halves or its variability doubles.
+def _fraction_rule(
+    expected: str, metric: str, change: str, what: str, threshold: float = 0.5
+) -> FindingRule:
+    """A finding decided by ``metric`` dropping (or rising) by ``threshold`` from intact."""
+    delta = _drop if change == "drop" else _rise
+    return FindingRule(
+        expected,
+        metric,
+        lambda i, lsn: _at_least(delta(metric, i, lsn), threshold),
+        lambda i, lsn: f"{what} {_f(i[metric])} intact, {_f(lsn[metric])} lesioned",
+        lambda i, lsn: delta(metric, i, lsn),
+    )
+
+
 FINDINGS: dict[str, list[FindingRule]] = {
     "SMA": [
-        FindingRule(
+        _fraction_rule(
             "Enclose starts before the wrist is located (released grasp reflex)",
             "premature_enclose",
-            lambda i, lsn: _at_least(_rise("premature_enclose", i, lsn), 0.5),
-            lambda i, lsn: (
-                f"premature enclose {_f(i['premature_enclose'])} intact, "
-                f"{_f(lsn['premature_enclose'])} lesioned"
-            ),
-            lambda i, lsn: _rise("premature_enclose", i, lsn),
+            "rise",
+            "premature enclose",
         ),
-        FindingRule(
+        _fraction_rule(
             "the animal can no longer let go of the object (tactile following)",
             "released",
-            lambda i, lsn: _at_least(_drop("released", i, lsn), 0.5),
-            lambda i, lsn: (
-                f"released at the end {_f(i['released'])} intact, {_f(lsn['released'])} lesioned"
-            ),
-            lambda i, lsn: _drop("released", i, lsn),
+            "drop",
+            "released at the end",
         ),
     ],
     "area5": [
-        FindingRule(
+        _fraction_rule(
             "tactile avoidance: the hand withdraws from the object on contact",
             "withdrew",
-            lambda i, lsn: _at_least(_rise("withdrew", i, lsn), 0.5),
-            lambda i, lsn: f"withdrew {_f(i['withdrew'])} intact, {_f(lsn['withdrew'])} lesioned",
-            lambda i, lsn: _rise("withdrew", i, lsn),
+            "rise",
+            "withdrew",
         ),
         FindingRule(
             "no kinesthetic preshape: the aperture no longer scales with the object, or "
@@ -241,22 +247,18 @@ FINDINGS: dict[str, list[FindingRule]] = {
             lambda i, lsn: (
                 f"aperture scaling {_f(i['aperture_scaling'])} intact, "
                 f"{_f(lsn['aperture_scaling'])} lesioned mm/mm; sd "
-                f"{_f(i['peak_aperture_sd_mm'])} vs "
-                f"{_f(lsn['peak_aperture_sd_mm'])} mm"
+                f"{_f(i['peak_aperture_sd_mm'])} vs {_f(lsn['peak_aperture_sd_mm'])} mm"
             ),
             lambda i, lsn: _scaling_loss(i, lsn)[0],
         ),
     ],
     "periarcuate_APA": [
-        FindingRule(
+        _fraction_rule(
             "the fingers are not oriented to the object (orientation error at contact)",
             "orientation_error_rad",
-            lambda i, lsn: _at_least(_rise("orientation_error_rad", i, lsn), 0.15),
-            lambda i, lsn: (
-                f"orientation error {_f(i['orientation_error_rad'])} rad "
-                f"intact, {_f(lsn['orientation_error_rad'])} rad lesioned"
-            ),
-            lambda i, lsn: _rise("orientation_error_rad", i, lsn),
+            "rise",
+            "orientation error (rad)",
+            threshold=0.15,
         ),
     ],
     "pyramidal_tract_MI": [
@@ -275,39 +277,27 @@ FINDINGS: dict[str, list[FindingRule]] = {
         ),
     ],
     "motor_cortex_index_thumb_area": [
-        FindingRule(
+        _fraction_rule(
             "fine discriminating (pad) movements are lost",
             "pad_opposition",
-            lambda i, lsn: _at_least(_drop("pad_opposition", i, lsn), 0.5),
-            lambda i, lsn: (
-                f"pad opposition {_f(i['pad_opposition'])} intact, "
-                f"{_f(lsn['pad_opposition'])} lesioned"
-            ),
-            lambda i, lsn: _drop("pad_opposition", i, lsn),
+            "drop",
+            "pad opposition",
         ),
     ],
     "FEF": [
-        FindingRule(
+        _fraction_rule(
             "no approach vector is selected: the reach is not released",
             "reach_released",
-            lambda i, lsn: _at_least(_drop("reach_released", i, lsn), 0.5),
-            lambda i, lsn: (
-                f"reach released {_f(i['reach_released'])} intact, "
-                f"{_f(lsn['reach_released'])} lesioned"
-            ),
-            lambda i, lsn: _drop("reach_released", i, lsn),
+            "drop",
+            "reach released",
         ),
     ],
     "area7": [
-        FindingRule(
+        _fraction_rule(
             "no grasp command (model prediction, section VI.3)",
             "grasp_command",
-            lambda i, lsn: _at_least(_drop("grasp_command", i, lsn), 0.5),
-            lambda i, lsn: (
-                f"grasp command {_f(i['grasp_command'])} intact, "
-                f"{_f(lsn['grasp_command'])} lesioned"
-            ),
-            lambda i, lsn: _drop("grasp_command", i, lsn),
+            "drop",
+            "grasp command",
         ),
     ],
 }
