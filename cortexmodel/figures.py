@@ -15,6 +15,7 @@ from cortexmodel.paths import FIGURES_DIR
 FIGURE_MODULES = (
     "cortexmodel.circuit.figures",
     "cortexmodel.hand.figures",
+    "cortexmodel.body.figures",
     "cortexmodel.selector.figures",
     "cortexmodel.sim.figures",
 )

@@ -119,6 +119,11 @@ def plot_reach(label: str, out: Path) -> Path:
     return path
 
 
+def make_reference_figures(out_dir: Path) -> list[Path]:
+    """The reach figures of R-4-90-MM and R-4-45-SM into ``out_dir/body``."""
+    return [plot_reach(label, Path(out_dir) / "body") for label in ("R-4-90-MM", "R-4-45-SM")]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", type=Path, default=Path("figures/body"))

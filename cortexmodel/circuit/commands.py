@@ -65,7 +65,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("figures", help="regenerate the reference figures in figures/")
     p.add_argument("--out", type=Path, default=None, help="folder (default: figures/)")
     p.add_argument("--only", action="append", default=[], metavar="PART",
-                   help="only this part (circuit, hand, selector, sim); repeatable")
+                   help="only this part (circuit, hand, body, selector, sim); repeatable")
     p.set_defaults(func=_figures)
 
 

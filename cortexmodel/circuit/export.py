@@ -138,7 +138,12 @@ def export_circuit(
 
         def write_figure(tmp: Path) -> None:
             fig = draw_circuit(view, schema=schema, citations=citations)
-            fig.savefig(tmp, format=fmt, dpi=200 if fmt == "png" else None, bbox_inches="tight")
+            import matplotlib
+
+            matplotlib.rcParams["svg.hashsalt"] = "cortexmodel"  # reproducible SVG ids
+            meta = {"Date": None} if fmt == "svg" else {}
+            fig.savefig(tmp, format=fmt, dpi=200 if fmt == "png" else None,
+                        bbox_inches="tight", metadata=meta)
             import matplotlib.pyplot as plt
 
             plt.close(fig)

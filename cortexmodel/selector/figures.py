@@ -100,3 +100,18 @@ def figure33(result, I_T, I_F, r_mm, phi_rad, path: str | Path) -> Path:
     out = atomic_write(path, lambda p: fig.savefig(p, dpi=130, bbox_inches="tight"))
     plt.close(fig)
     return out
+
+
+def make_reference_figures(out_dir: Path) -> list[Path]:
+    """Figures 32 and 33 for the default hand and 40 mm object (numpy reference backend)."""
+    from cortexmodel.hand import DEFAULT_HAND_PATH, load_hand
+    from cortexmodel.hand.solution_maps import compute_solution_maps
+    from cortexmodel.selector import select_approach_vector
+
+    maps = compute_solution_maps(load_hand(DEFAULT_HAND_PATH), object_mm=40.0)
+    result = select_approach_vector(maps.I_T, maps.I_F, maps.r_mm, maps.phi_rad, None,
+                                    backend="numpy", snapshot_tau=(0.0, 11.0))
+    out_dir = Path(out_dir)
+    return [figure32(result, maps.r_mm, maps.phi_rad, out_dir / "selector_fig32.png"),
+            figure33(result, maps.I_T, maps.I_F, maps.r_mm, maps.phi_rad,
+                     out_dir / "selector_fig33.png")]
