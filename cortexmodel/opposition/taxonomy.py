@@ -112,7 +112,9 @@ def taxonomy() -> tuple[TaxonomyPosture, ...]:
         for row in table["postures"]:
             opps = []
             for o in row["oppositions"]:
-                assert o["opposition"] in OPPOSITIONS
+                if o["opposition"] not in OPPOSITIONS:  # shipped data: a packaging error
+                    raise ValueError(f"taxonomy table {table['table']}, {row['posture']!r}: "
+                                     f"unknown opposition {o['opposition']!r}")
                 for group in o["vf2"]:
                     parse_digit_group(group)  # validates the notation
                 opps.append(TaxonomyOpposition(o["opposition"], o["vf1"],
