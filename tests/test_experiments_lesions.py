@@ -69,11 +69,11 @@ def test_mi_lesion_leaves_a_palm_grasp(study):
 
 
 def test_lesion_never_changes_the_shipped_circuit(study):
-    from cortexmodel.experiments.lesions import _shipped_circuit
+    from cortexmodel.experiments.lesions import shipped_circuit
 
-    assert _shipped_circuit().is_intact
+    assert shipped_circuit().is_intact
     assert (
-        _shipped_circuit().graph().edges["SMA", "MI"]["gain"]
+        shipped_circuit().graph().edges["SMA", "MI"]["gain"]
         == load_circuit().graph().edges["SMA", "MI"]["gain"]
     )
 

@@ -90,16 +90,14 @@ def _known_literature_keys() -> set[str] | None:
 def check_circuit(specs: Iterable[tuple[Path, AreaSpec]], citations: dict[str, Citation]) -> None:
     """Cross-file checks over a whole set of areas; raises :class:`ValidationError`."""
     specs = list(specs)
+
+    def fail(path: Path, spec: AreaSpec, message: str, field: str, allowed=None) -> None:
+        raise ValidationError(message, file=str(path), obj=spec.id, field=field, allowed=allowed)
+
     by_id: dict[str, tuple[Path, AreaSpec]] = {}
     for path, spec in specs:
         if spec.id in by_id:
-            other = by_id[spec.id][0]
-            raise ValidationError(
-                f"duplicate area id (also defined in {other})",
-                file=str(path),
-                obj=spec.id,
-                field="id",
-            )
+            fail(path, spec, f"duplicate area id (also defined in {by_id[spec.id][0]})", "id")
         by_id[spec.id] = (path, spec)
     ids = sorted(by_id)
     edges = {(spec.id, c.target) for _, spec in specs for c in spec.connections}
@@ -107,68 +105,31 @@ def check_circuit(specs: Iterable[tuple[Path, AreaSpec]], citations: dict[str, C
     for path, spec in specs:
         seen: set[str] = set()
         for i, conn in enumerate(spec.connections):
-            field = f"connections[{i}]"
+            target = f"connections[{i}].target"
             if conn.target not in by_id:
-                raise ValidationError(
-                    f"unknown target area {conn.target!r}",
-                    file=str(path),
-                    obj=spec.id,
-                    field=f"{field}.target",
-                    allowed=ids,
-                )
+                fail(path, spec, f"unknown target area {conn.target!r}", target, ids)
             if conn.target == spec.id:
-                raise ValidationError(
-                    "an area cannot project to itself",
-                    file=str(path),
-                    obj=spec.id,
-                    field=f"{field}.target",
-                )
+                fail(path, spec, "an area cannot project to itself", target)
             if conn.target in seen:
-                raise ValidationError(
-                    f"connection to {conn.target!r} is listed twice",
-                    file=str(path),
-                    obj=spec.id,
-                    field=f"{field}.target",
-                )
+                fail(path, spec, f"connection to {conn.target!r} is listed twice", target)
             seen.add(conn.target)
             for j, code in enumerate(conn.citations):
                 if code not in citations:
-                    raise ValidationError(
-                        f"unknown citation code {code!r}",
-                        file=str(path),
-                        obj=spec.id,
-                        field=f"{field}.citations[{j}]",
-                        allowed=sorted(citations),
-                    )
-        if literature is not None:
-            for j, key in enumerate(spec.lesion.literature):
-                if key not in literature:
-                    raise ValidationError(
-                        f"unknown lesion_literature key {key!r}",
-                        file=str(path),
-                        obj=spec.id,
-                        field=f"lesion.literature[{j}]",
-                        allowed=sorted(literature),
-                    )
+                    fail(path, spec, f"unknown citation code {code!r}",
+                         f"connections[{i}].citations[{j}]", sorted(citations))
+        for j, key in enumerate(spec.lesion.literature if literature is not None else ()):
+            if key not in literature:
+                fail(path, spec, f"unknown lesion_literature key {key!r}",
+                     f"lesion.literature[{j}]", sorted(literature))
     # Reciprocity last, once every target is known to exist.
     for path, spec in specs:
         for i, conn in enumerate(spec.connections):
-            field = f"connections[{i}]"
             back = (conn.target, spec.id) in edges
-            if conn.reciprocal and not back:
-                raise ValidationError(
-                    f"says reciprocal, but {conn.target} lists no connection back to {spec.id}",
-                    file=str(path),
-                    obj=spec.id,
-                    field=f"{field}.reciprocal",
-                )
-            if back and not conn.reciprocal:
-                raise ValidationError(
-                    f"{conn.target} projects back to {spec.id}, so reciprocal must be true",
-                    file=str(path),
-                    obj=spec.id,
-                    field=f"{field}.reciprocal",
-                )
+            if conn.reciprocal != back:
+                message = (f"says reciprocal, but {conn.target} lists no connection back to "
+                           f"{spec.id}" if conn.reciprocal else
+                           f"{conn.target} projects back to {spec.id}, so reciprocal must be true")
+                fail(path, spec, message, f"connections[{i}].reciprocal")
 
 
 def load_circuit(

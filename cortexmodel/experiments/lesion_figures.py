@@ -23,7 +23,7 @@ def trace_figures(config: SweepConfig, out_dir: Path) -> list[Path]:
     import matplotlib.pyplot as plt
 
     from cortexmodel.circuit import lesion
-    from cortexmodel.experiments.lesions import _shipped_circuit
+    from cortexmodel.experiments.lesions import shipped_circuit
     from cortexmodel.io import atomic_write
     from cortexmodel.sim import run_trial
 
@@ -34,7 +34,7 @@ def trace_figures(config: SweepConfig, out_dir: Path) -> list[Path]:
         if not areas:
             continue
         severity = max(config.severities)
-        circuit = _shipped_circuit()
+        circuit = shipped_circuit()
         for area in areas:
             circuit = lesion(circuit, area, severity)
         lesioned = run_trial(first.condition, circuit=circuit, seed=first.seed)

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import os
 from pathlib import Path
 
@@ -22,7 +21,13 @@ from cortexmodel.experiments.lesions import (
     findings_for,
     intact_findings,
 )
-from cortexmodel.experiments.sweep import SweepConfig, lesion_sets, plan_runs, run_sweep
+from cortexmodel.experiments.sweep import (
+    SweepConfig,
+    lesion_sets,
+    plan_runs,
+    read_run_result,
+    run_sweep,
+)
 from cortexmodel.io import atomic_write, write_json_atomic, write_text_atomic
 
 
@@ -40,11 +45,12 @@ def study_config(
     return SweepConfig.model_validate(data)
 
 
-def _rows_by_label(config: SweepConfig, out_dir: Path) -> dict[str, list[dict]]:
-    rows: dict[str, list[dict]] = {}
+def _rows_by_lesion(config: SweepConfig, out_dir: Path) -> dict[tuple[str, float], list[dict]]:
+    """The runs' metrics grouped by (lesion label, severity), read once from ``runs/``."""
+    rows: dict[tuple[str, float], list[dict]] = {}
     for spec in plan_runs(config):
-        data = json.loads((out_dir / "runs" / f"{spec.key}.json").read_text(encoding="utf-8"))
-        rows.setdefault(spec.lesion_label, []).append(data["metrics"])
+        data = read_run_result(out_dir / "runs" / f"{spec.key}.json")
+        rows.setdefault((spec.lesion_label, spec.severity), []).append(data["metrics"])
     return rows
 
 
@@ -60,8 +66,8 @@ def run_lesion_study(
     """Run a lesion study (resumable) and write its outputs; returns the JSON document."""
     out_dir = Path(out_dir)
     run_sweep(config, out_dir, jobs=jobs, scheduler=scheduler, progress=progress)
-    rows = _rows_by_label(config, out_dir)
-    intact = aggregate(rows["intact"])
+    rows = _rows_by_lesion(config, out_dir)
+    intact = aggregate(rows[("intact", 0.0)])
     doc: dict = {
         "config": config.name,
         "conditions": list(config.conditions),
@@ -76,11 +82,7 @@ def run_lesion_study(
             continue
         for severity in config.severities:
             name = label if len(config.severities) == 1 else f"{label}@{severity:g}"
-            metrics = aggregate(
-                rows[label]
-                if len(config.severities) == 1
-                else _at_severity(config, out_dir, label, severity)
-            )
+            metrics = aggregate(rows[(label, float(severity))])
             doc["lesions"][name] = {
                 "areas": list(areas),
                 "severity": severity,
@@ -94,15 +96,6 @@ def run_lesion_study(
 
         trace_figures(config, out_dir / "figures")
     return doc
-
-
-def _at_severity(config, out_dir, label, severity):
-    out = []
-    for spec in plan_runs(config):
-        if spec.lesion_label == label and spec.severity == severity:
-            data = json.loads((out_dir / "runs" / f"{spec.key}.json").read_text(encoding="utf-8"))
-            out.append(data["metrics"])
-    return out
 
 
 def _fmt(value) -> str:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -83,7 +84,7 @@ def run_lesion_trial(spec: RunSpec) -> dict[str, Any]:
     from cortexmodel.experiments.runner import trial_params
     from cortexmodel.sim import run_trial
 
-    circuit = _shipped_circuit()
+    circuit = shipped_circuit()
     for area, severity in spec.lesions:
         circuit = lesion(circuit, area, severity)
     result = run_trial(
@@ -92,16 +93,12 @@ def run_lesion_trial(spec: RunSpec) -> dict[str, Any]:
     return trial_metrics(result)
 
 
-_CIRCUIT = None
+@lru_cache(maxsize=1)
+def shipped_circuit():
+    """The shipped intact circuit, loaded once per process (lesions never change it)."""
+    from cortexmodel.circuit import load_circuit
 
-
-def _shipped_circuit():
-    global _CIRCUIT
-    if _CIRCUIT is None:
-        from cortexmodel.circuit import load_circuit
-
-        _CIRCUIT = load_circuit()
-    return _CIRCUIT
+    return load_circuit()
 
 
 def _mean(values: Iterable) -> float | None:
@@ -313,7 +310,7 @@ UNTESTABLE = {
 def literature_keys(areas: Iterable[str]) -> list[str]:
     """The ``lesion_literature`` keys of lesioned areas (from the area files), or the model's
     own prediction key (``area7``) for an area without an ablation study."""
-    circuit = _shipped_circuit()
+    circuit = shipped_circuit()
     keys: list[str] = []
     for area in areas:
         spec = circuit.area(area)

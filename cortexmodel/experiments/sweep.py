@@ -208,7 +208,8 @@ def _execute(run_name: str, spec: RunSpec) -> dict[str, Any]:
     return dict(resolve_run(run_name)(spec))
 
 
-def _read_done(path: Path) -> dict | None:
+def read_run_result(path: Path) -> dict | None:
+    """A finished run's ``{"run", "metrics"}`` document, or None if absent or unreadable."""
     try:
         return json.loads(path.read_text(encoding="utf-8"))
     except (OSError, json.JSONDecodeError):
@@ -242,7 +243,7 @@ def run_sweep(
     pending, skipped = [], []
     for spec in plan:
         path = runs_dir / f"{spec.key}.json"
-        if path.exists() and _read_done(path) is not None:
+        if path.exists() and read_run_result(path) is not None:
             skipped.append(spec.key)
         else:
             if path.exists():
@@ -296,7 +297,7 @@ def write_summary(plan: list[RunSpec], runs_dir: Path, path: Path) -> Path:
     """The tidy summary: one row per run of ``plan`` (in plan order), written atomically."""
     rows = []
     for spec in plan:
-        data = _read_done(runs_dir / f"{spec.key}.json")
+        data = read_run_result(runs_dir / f"{spec.key}.json")
         if data is None:
             raise CortexmodelError(f"run {spec.key} has no result in {runs_dir}")
         row = {
